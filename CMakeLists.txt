@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.20)
+project(wetGranular VERSION 0.1.0 LANGUAGES CXX)
+
+# An optimised build unless asked otherwise.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DEM_NATIVE "Tune for the build machine (-march=native)" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(DEM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+
+# The five executables land in bin/ at the top of the repository (case-format.md).
+set(DEM_BIN_DIR ${CMAKE_SOURCE_DIR}/bin)
+
+add_subdirectory(libs)
+add_subdirectory(applications)
+
+if(DEM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

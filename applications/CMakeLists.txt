@@ -1,0 +1,15 @@
+# One thin main per application (architecture.md); the executables land in bin/.
+function(dem_add_application name)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/${name}.cpp)
+    return()
+  endif()
+  add_executable(${name} ${name}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${DEM_BIN_DIR})
+endfunction()
+
+dem_add_application(packGenerator dem::application)
+dem_add_application(baseGlue      dem::application)
+dem_add_application(wetFlowSolver dem::application)
+dem_add_application(layerProfile  dem::application)
+dem_add_application(forcePdf      dem::application)

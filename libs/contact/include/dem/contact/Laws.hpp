@@ -1,0 +1,29 @@
+#pragma once
+/// \file Laws.hpp
+/// The compiled contact laws: every combination a case can select (constant/capillaryProperties
+/// `model`, and `viscosity 0;`). One line per law; the solver's pair loop is instantiated once each.
+
+#include "dem/contact/ContactLaw.hpp"
+#include "dem/contact/cohesion/RichefeuCapillary.hpp"
+#include "dem/contact/normal/LinearSpringDashpot.hpp"
+#include "dem/contact/tangential/CoulombSpringDashpot.hpp"
+#include "dem/contact/viscous/BridgeViscous.hpp"
+
+#include <type_traits>
+
+namespace dem::contact {
+
+/// `model none;`: the paper's dry grains.
+using DryContact = ContactLaw<LinearSpringDashpot, CoulombSpringDashpot>;
+/// `model richefeu; viscosity 0;`: capillary bridges without their viscous force.
+using CapillaryContact = ContactLaw<LinearSpringDashpot, CoulombSpringDashpot, RichefeuCapillary>;
+/// `model richefeu;`: the paper's wet contact (eqs. 2-6).
+using WetContact = ContactLaw<LinearSpringDashpot, CoulombSpringDashpot, RichefeuCapillary, BridgeViscous>;
+
+// A dry scene pays nothing for capillarity: its law has no bridge part at all.
+static_assert(!DryContact::hasCohesion && !DryContact::hasViscous);
+static_assert(CapillaryContact::hasCohesion && !CapillaryContact::hasViscous);
+static_assert(WetContact::hasCohesion && WetContact::hasViscous);
+static_assert(std::is_trivially_copyable_v<WetContact>);
+
+}  // namespace dem::contact

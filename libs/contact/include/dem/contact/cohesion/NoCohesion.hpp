@@ -1,0 +1,11 @@
+#pragma once
+/// \file NoCohesion.hpp
+
+namespace dem::contact {
+
+/// A dry contact: no liquid bridge, no reach beyond contact.
+struct NoCohesion {
+    static constexpr double reach() { return 0.0; }
+};
+
+}  // namespace dem::contact

@@ -1,0 +1,4 @@
+add_library(dem_neighbour src/CellList.cpp src/VerletList.cpp)
+add_library(dem::neighbour ALIAS dem_neighbour)
+target_include_directories(dem_neighbour PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dem_neighbour PUBLIC dem::core dem::contact)

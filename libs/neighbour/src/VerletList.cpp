@@ -1,0 +1,105 @@
+#include "dem/neighbour/VerletList.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace dem::neighbour {
+
+VerletList::VerletList(double reach, double skin) : reach_(reach), skin_(skin) {
+    if (!(skin > 0.0)) throw std::invalid_argument("VerletList: the skin must be > 0");
+    if (!(reach >= 0.0)) throw std::invalid_argument("VerletList: the reach must be >= 0");
+}
+
+void VerletList::seedHistory(ContactArrays const& contacts) {
+    for (Index k = 0; k < contacts.size(); ++k) {
+        auto const& ids = contacts.ids[static_cast<std::size_t>(k)];
+        contact::PairState s;
+        s.tangentialSpring = contacts.tangentialSpring.col(k);
+        s.bridge = contacts.bridge[static_cast<std::size_t>(k)];
+        s.contact = s.tangentialSpring.squaredNorm() > 0.0 ? 1 : 0;
+        seeded_[PairKey(ids[0], ids[1])] = s;
+    }
+}
+
+void VerletList::build(ParticleArrays const& p, Box const& box) {
+    // Collect the state of every active pair of the old list, by grain ids.
+    for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
+        for (auto k = offsets_[i]; k < offsets_[i + 1]; ++k) {
+            auto const& s = states_[static_cast<std::size_t>(k)];
+            if (s.active()) seeded_[PairKey(builtIds_[i], builtIds_[static_cast<std::size_t>(neighbours_[static_cast<std::size_t>(k)])])] = s;
+        }
+    }
+
+    Index const n = p.size();
+    double const maxRadius = n > 0 ? p.radius.maxCoeff() : 0.0;
+    double const cellSize = 2.0 * maxRadius + reach_ + skin_;
+    cells_.build(p, box, cellSize);
+
+    offsets_.assign(static_cast<std::size_t>(n) + 1, 0);
+    neighbours_.clear();
+    states_.clear();
+    std::array<int, 27> stencil{};
+    auto const& start = cells_.cellStart();
+    auto const& grains = cells_.cellGrains();
+    for (Index i = 0; i < n; ++i) {
+        Eigen::Vector3d const xi = p.position.col(i);
+        double const ri = p.radius[i];
+        bool const fixedI = p.fixed[static_cast<std::size_t>(i)] != 0;
+        int const count = cells_.neighbourCells(cells_.cellOf(i), stencil);
+        for (int s = 0; s < count; ++s) {
+            auto const c = static_cast<std::size_t>(stencil[static_cast<std::size_t>(s)]);
+            for (auto q = start[c]; q < start[c + 1]; ++q) {
+                auto const j = grains[static_cast<std::size_t>(q)];
+                if (j <= i) continue;
+                if (fixedI && p.fixed[static_cast<std::size_t>(j)] != 0) continue;  // base-base pairs never evaluated
+                double const cutoff = ri + p.radius[j] + reach_ + skin_;
+                if (box.minimumImage(xi - p.position.col(j)).squaredNorm() < cutoff * cutoff) neighbours_.push_back(j);
+            }
+        }
+        offsets_[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(neighbours_.size());
+    }
+
+    // Partners of each row in increasing index, so the list depends only on the positions.
+    states_.resize(neighbours_.size());
+    for (Index i = 0; i < n; ++i) {
+        auto const b = neighbours_.begin() + offsets_[static_cast<std::size_t>(i)];
+        auto const e = neighbours_.begin() + offsets_[static_cast<std::size_t>(i) + 1];
+        std::sort(b, e);
+    }
+    if (!seeded_.empty()) {
+        for (Index i = 0; i < n; ++i) {
+            for (auto k = offsets_[static_cast<std::size_t>(i)]; k < offsets_[static_cast<std::size_t>(i) + 1]; ++k) {
+                auto const j = neighbours_[static_cast<std::size_t>(k)];
+                auto const it = seeded_.find(PairKey(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]));
+                if (it != seeded_.end()) states_[static_cast<std::size_t>(k)] = it->second;
+            }
+        }
+        seeded_.clear();
+    }
+    referencePosition_ = p.position;
+    builtIds_ = p.id;
+    ++builds_;
+}
+
+bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
+    if (builds_ == 0 || referencePosition_.cols() != p.position.cols()) return true;
+    double const limit2 = 0.25 * skin_ * skin_;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (box.minimumImage(p.position.col(i) - referencePosition_.col(i)).squaredNorm() > limit2) return true;
+    }
+    return false;
+}
+
+std::size_t VerletList::contactCount() const {
+    std::size_t n = 0;
+    for (auto const& s : states_) n += s.contact;
+    return n;
+}
+
+std::size_t VerletList::bridgeCount() const {
+    std::size_t n = 0;
+    for (auto const& s : states_) n += s.bridge;
+    return n;
+}
+
+}  // namespace dem::neighbour

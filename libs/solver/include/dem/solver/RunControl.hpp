@@ -1,0 +1,24 @@
+#pragma once
+/// \file RunControl.hpp
+
+#include "dem/core/ParticleArrays.hpp"
+#include "dem/integrate/VelocityVerlet.hpp"
+
+namespace dem::solver {
+
+/// How a run proceeds (system/controlDict, converted to steps by the application).
+struct RunControl {
+    double deltaT = 0.0;          ///< [s]
+    Index endStep = 0;            ///< the last step to reach
+    Index writeEvery = 0;         ///< write a frame when step % writeEvery == 0 (0: never)
+    Index energyEvery = 0;        ///< an energy sample when step % energyEvery == 0 (0: never)
+    double progressSeconds = 5.0; ///< wall-clock seconds between progress lines
+    integrate::DampingVelocity dampingVelocity = integrate::DampingVelocity::predicted;
+    double skin = 0.0;            ///< Verlet skin [m]
+    // Failure checks (physics.md section 6; robustness): a run that breaks stops, with a reason.
+    double maxOverlapRatio = 0.05;   ///< largest allowed overlap over the smaller radius
+    double maxStepTravel = 0.02;     ///< largest allowed |v| dt over the smallest radius
+    Index checkEvery = 100;          ///< steps between the finiteness and speed checks
+};
+
+}  // namespace dem::solver

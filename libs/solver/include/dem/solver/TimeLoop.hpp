@@ -1,0 +1,295 @@
+#pragma once
+/// \file TimeLoop.hpp
+/// The time step as a short list of named, timed phases (architecture.md "One step"; LAMMPS
+/// Verlet::run):
+///   firstHalf -> wrap -> rebuildIfNeeded -> computeForces -> secondHalf -> observe
+/// The loop knows no file format: frames, energy samples and progress go to callbacks.
+
+#include "dem/neighbour/PairLoop.hpp"
+#include "dem/neighbour/VerletList.hpp"
+#include "dem/solver/RunControl.hpp"
+#include "dem/solver/Scene.hpp"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace dem::solver {
+
+/// A run that broke: NaN, an overlap beyond the limit, a runaway speed. The message says what,
+/// where (grain ids, time, step) and what to change.
+class NumericalFailure : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct Frame {
+    ParticleArrays const& particles;
+    ContactArrays const& contacts;
+    Box const& box;
+    double time;
+    Index step;
+    double originTime;
+    Index originStep;
+};
+
+struct EnergySample {
+    double time;
+    Index step;
+    double kineticEnergy;     ///< translational, sum over mobile grains [J]
+    double rotationalEnergy;  ///< [J]
+    double normalizedKE;      ///< mean translational KE per mobile grain / (<m> g <d> / 2)
+    std::size_t contacts;
+    std::size_t bridges;
+};
+
+struct Progress {
+    double time;
+    Index step;
+    Index endStep;
+    double normalizedKE;
+    std::size_t contacts;
+    std::size_t bridges;
+    double overlapOverMinDiameter;  ///< largest overlap / d_min
+    double wallSeconds;
+    double particleStepsPerSecond;  ///< mobile grains x steps / wall seconds, since the start
+    double secondsLeft;
+};
+
+struct Observers {
+    std::function<void(Frame const&)> write;
+    std::function<void(EnergySample const&)> energy;
+    std::function<void(Progress const&)> progress;
+};
+
+/// Wall time per phase [s].
+struct PhaseTimes {
+    static constexpr std::array<char const*, 5> names{"integrate", "neighbour", "forces", "observe", "checks"};
+    std::array<double, 5> seconds{};
+};
+
+template <class Law>
+class TimeLoop {
+public:
+    enum Phase { integratePhase, neighbourPhase, forcesPhase, observePhase, checksPhase };
+
+    TimeLoop(Law const& law, RunControl const& control, Scene& scene)
+        : law_(law), control_(control), scene_(scene), list_(law.reach(), control.skin) {
+        integrator_.dampingVelocity = control.dampingVelocity;
+        auto& p = scene_.particles;
+        if (p.size() == 0) throw std::invalid_argument("TimeLoop: no grains");
+        if (!(control.deltaT > 0.0)) throw std::invalid_argument("TimeLoop: deltaT must be > 0");
+        if (!(control.skin > 0.0)) throw std::invalid_argument("TimeLoop: skin must be > 0");
+        computeScales();
+        list_.seedHistory(scene_.history);
+        list_.build(p, scene_.box);
+        if (!scene_.hasForces) {
+            // A fresh start: F_0 from the initial state, the dashpots seeing the initial velocities.
+            p.clearForces();
+            scene_.gravity.apply(p);
+            stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, p.velocity, p.angularVelocity, control_.deltaT);
+            scene_.hasForces = true;
+        }
+        rebuildNext_ = true;  // the first step rebuilds, exactly as after a write
+    }
+
+    Index step() const { return scene_.step; }
+    double time() const { return scene_.timeAt(scene_.step, control_.deltaT); }
+    neighbour::VerletList const& neighbours() const { return list_; }
+    PhaseTimes const& phaseTimes() const { return times_; }
+    neighbour::PairLoopStatistics const& lastStatistics() const { return stats_; }
+    double meanMass() const { return meanMass_; }
+    double meanDiameter() const { return meanDiameter_; }
+
+    /// One step: the named phases, with per-pair forces kept when `record` is given.
+    void advance(neighbour::PairForceRecord* record = nullptr) {
+        auto& p = scene_.particles;
+        double const dt = control_.deltaT;
+        timed(integratePhase, [&] {
+            integrator_.firstHalf(p, dt);
+            wrap();
+        });
+        timed(neighbourPhase, [&] { rebuildIfNeeded(); });
+        timed(forcesPhase, [&] { computeForces(record); });
+        timed(integratePhase, [&] { integrator_.secondHalf(p, dt); });
+        ++scene_.step;
+        timed(checksPhase, [&] {
+            checkOverlap();
+            if (control_.checkEvery > 0 && scene_.step % control_.checkEvery == 0) checkState();
+        });
+    }
+
+    /// Run to control.endStep, calling the observers.
+    void run(Observers const& observers, bool sampleAtStart = false) {
+        auto const start = std::chrono::steady_clock::now();
+        Index const firstStep = scene_.step;
+        if (sampleAtStart && observers.energy) observers.energy(energySample());
+        auto lastProgress = start;
+        neighbour::PairForceRecord record;
+        while (scene_.step < control_.endStep) {
+            Index const next = scene_.step + 1;
+            bool const writeNow = static_cast<bool>(observers.write) &&
+                                  ((control_.writeEvery > 0 && next % control_.writeEvery == 0) || next == control_.endStep);
+            advance(writeNow ? &record : nullptr);
+            if (writeNow) {
+                timed(observePhase, [&] {
+                    checkState();  // never write a broken state
+                    ContactArrays const contacts = neighbour::activePairs(list_, scene_.particles, &record);
+                    observers.write(Frame{scene_.particles, contacts, scene_.box, time(), scene_.step,
+                                          scene_.originTime, scene_.originStep});
+                });
+                rebuildNext_ = true;  // a restart from this frame rebuilds here too: bit-identical
+            }
+            if (observers.energy && control_.energyEvery > 0 && scene_.step % control_.energyEvery == 0) {
+                timed(observePhase, [&] { observers.energy(energySample()); });
+            }
+            if (observers.progress && ((scene_.step & 63) == 0 || scene_.step == control_.endStep)) {
+                auto const now = std::chrono::steady_clock::now();
+                if (std::chrono::duration<double>(now - lastProgress).count() >= control_.progressSeconds ||
+                    scene_.step == control_.endStep) {
+                    lastProgress = now;
+                    double const wall = std::chrono::duration<double>(now - start).count();
+                    double const done = static_cast<double>(scene_.step - firstStep);
+                    double const rate = wall > 0.0 ? done / wall : 0.0;
+                    auto const e = energySample();
+                    observers.progress(Progress{time(), scene_.step, control_.endStep, e.normalizedKE, e.contacts, e.bridges,
+                                                stats_.largestOverlap / minDiameter_, wall,
+                                                rate * static_cast<double>(mobile_),
+                                                rate > 0.0 ? static_cast<double>(control_.endStep - scene_.step) / rate : 0.0});
+                }
+            }
+        }
+    }
+
+    EnergySample energySample() const {
+        auto const& p = scene_.particles;
+        double translational = 0.0, rotational = 0.0;
+        for (Index i = 0; i < p.size(); ++i) {
+            if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
+            translational += 0.5 * p.mass[i] * p.velocity.col(i).squaredNorm();
+            double const inertia = 0.4 * p.mass[i] * p.radius[i] * p.radius[i];
+            rotational += 0.5 * inertia * p.angularVelocity.col(i).squaredNorm();
+        }
+        double const scale = 0.5 * meanMass_ * gravityScale_ * meanDiameter_;
+        double const perGrain = mobile_ > 0 ? translational / static_cast<double>(mobile_) : 0.0;
+        return {time(), scene_.step, translational, rotational, perGrain / scale, list_.contactCount(), list_.bridgeCount()};
+    }
+
+private:
+    template <class F>
+    void timed(Phase phase, F&& f) {
+        auto const t0 = std::chrono::steady_clock::now();
+        f();
+        times_.seconds[phase] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+
+    void wrap() {
+        auto& p = scene_.particles;
+        if (!scene_.box.periodicX() && !scene_.box.periodicY()) return;
+        for (Index i = 0; i < p.size(); ++i) p.position.col(i) = scene_.box.wrap(p.position.col(i));
+    }
+
+    void rebuildIfNeeded() {
+        if (rebuildNext_ || list_.needsRebuild(scene_.particles, scene_.box)) {
+            list_.build(scene_.particles, scene_.box);
+            rebuildNext_ = false;
+        }
+    }
+
+    void computeForces(neighbour::PairForceRecord* record) {
+        auto& p = scene_.particles;
+        integrator_.dampingVelocities(p, control_.deltaT, dampingVelocity_, dampingAngularVelocity_);
+        p.clearForces();
+        scene_.gravity.apply(p);
+        stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dampingVelocity_, dampingAngularVelocity_,
+                                              control_.deltaT, record);
+    }
+
+    std::string where() const {
+        std::ostringstream s;
+        s.precision(6);
+        s << "at t = " << time() << " s (step " << scene_.step << ")";
+        return s.str();
+    }
+
+    void checkOverlap() const {
+        if (stats_.largestOverlapRatio <= control_.maxOverlapRatio) return;
+        auto const& p = scene_.particles;
+        std::ostringstream s;
+        s.precision(3);
+        s << "numerical failure " << where() << ": grains " << p.id[static_cast<std::size_t>(stats_.overlapI)] << " and "
+          << p.id[static_cast<std::size_t>(stats_.overlapJ)] << " overlap by " << stats_.largestOverlapRatio
+          << " of the smaller radius (limit maxOverlap " << control_.maxOverlapRatio
+          << "). The contacts are too soft for the impact speeds or deltaT is beyond the stability limit:"
+             " reduce deltaT in system/controlDict, or check kn and the initial overlaps";
+        throw NumericalFailure(s.str());
+    }
+
+    void checkState() const {
+        auto const& p = scene_.particles;
+        double fastest = 0.0;
+        Index fastestGrain = -1;
+        for (Index i = 0; i < p.size(); ++i) {
+            if (!p.position.col(i).allFinite() || !p.velocity.col(i).allFinite() || !p.angularVelocity.col(i).allFinite()) {
+                std::ostringstream s;
+                s << "numerical failure " << where() << ": grain " << p.id[static_cast<std::size_t>(i)]
+                  << " has a non-finite position or velocity (NaN or inf). The time step is beyond the stability"
+                     " limit or a parameter is extreme: reduce deltaT in system/controlDict";
+                throw NumericalFailure(s.str());
+            }
+            double const speed = p.velocity.col(i).norm();
+            if (speed > fastest) {
+                fastest = speed;
+                fastestGrain = i;
+            }
+        }
+        double const travel = fastest * control_.deltaT / minRadius_;
+        if (travel > control_.maxStepTravel) {
+            std::ostringstream s;
+            s.precision(3);
+            s << "numerical failure " << where() << ": grain " << p.id[static_cast<std::size_t>(fastestGrain)]
+              << " runs away at " << fastest << " m/s, " << travel << " of the smallest radius per step (limit maxStepTravel "
+              << control_.maxStepTravel << "). Energy is being created: reduce deltaT in system/controlDict";
+            throw NumericalFailure(s.str());
+        }
+    }
+
+    void computeScales() {
+        auto const& p = scene_.particles;
+        double massSum = 0.0, diameterSum = 0.0;
+        mobile_ = 0;
+        minRadius_ = std::numeric_limits<double>::infinity();
+        for (Index i = 0; i < p.size(); ++i) {
+            minRadius_ = std::min(minRadius_, p.radius[i]);
+            if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
+            ++mobile_;
+            massSum += p.mass[i];
+            diameterSum += 2.0 * p.radius[i];
+        }
+        minDiameter_ = 2.0 * minRadius_;
+        meanMass_ = mobile_ > 0 ? massSum / static_cast<double>(mobile_) : 0.0;
+        meanDiameter_ = mobile_ > 0 ? diameterSum / static_cast<double>(mobile_) : 0.0;
+        double const g = scene_.gravity.acceleration.norm();
+        gravityScale_ = g > 0.0 ? g : 9.81;  // the energy unit of a scene without gravity uses standard g
+    }
+
+    Law law_;
+    RunControl control_;
+    Scene& scene_;
+    neighbour::VerletList list_;
+    integrate::VelocityVerlet integrator_;
+    Eigen::Matrix3Xd dampingVelocity_;
+    Eigen::Matrix3Xd dampingAngularVelocity_;
+    neighbour::PairLoopStatistics stats_;
+    PhaseTimes times_;
+    bool rebuildNext_ = true;
+    Index mobile_ = 0;
+    double minRadius_ = 0.0, minDiameter_ = 0.0, meanMass_ = 0.0, meanDiameter_ = 0.0, gravityScale_ = 9.81;
+};
+
+}  // namespace dem::solver

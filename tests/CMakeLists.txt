@@ -1,0 +1,21 @@
+include(GoogleTest)
+
+# dem_add_test(<folder> <Name> [libraries...]) builds tests/<folder>/<Name>.cpp and registers each
+# of its GoogleTest cases in ctest as <folder>:<Suite>.<Case>.
+function(dem_add_test folder name)
+  set(target test_${folder}_${name})
+  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main ${ARGN})
+  target_compile_definitions(${target} PRIVATE
+    DEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DEM_BIN_DIR="${DEM_BIN_DIR}")
+  gtest_discover_tests(${target} TEST_PREFIX "${folder}:" DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${folder})
+endfunction()
+
+foreach(folder core contact neighbour boundary integrate setup solver caseio vtkio post applications tutorials)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
