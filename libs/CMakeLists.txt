@@ -1,7 +1,9 @@
 # One target per library; dependencies run one way (architecture.md):
 # core <- contact, neighbour, boundary, integrate <- solver; core <- setup;
 # core <- caseio <- vtkio, post; applications <- all.
-foreach(lib core contact neighbour boundary integrate setup solver caseio vtkio post)
+set(DEM_LIB_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post app
+    CACHE STRING "The library folders to build (all by default; for partial developer builds)")
+foreach(lib ${DEM_LIB_FOLDERS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
     add_subdirectory(${lib})
   endif()

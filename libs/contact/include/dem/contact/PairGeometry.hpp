@@ -5,6 +5,7 @@
 /// gap g = |r_ij| - (R_i + R_j) (> 0 separated, < 0 overlapping), overlap h = max(0, -g).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace dem::contact {
 

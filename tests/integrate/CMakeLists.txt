@@ -1,0 +1,1 @@
+dem_add_test(integrate BinaryCollisionTest dem::solver)
