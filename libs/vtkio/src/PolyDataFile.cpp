@@ -1,0 +1,169 @@
+#include "PolyDataFile.hpp"
+
+#include "AtomicWrite.hpp"
+#include "NumericArrays.hpp"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <fstream>
+#include <regex>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+namespace dem::vtkio::detail {
+
+namespace {
+
+/// Counts the ErrorEvents (and WarningEvents) of the VTK objects it observes. Observing an
+/// object's ErrorEvent also stops VTK from printing that error to vtkOutputWindow.
+struct VtkDiagnostics {
+    int errors = 0;
+    int warnings = 0;
+    std::string firstError;
+
+    static void record(vtkObject*, unsigned long event, void* self, void* callData) {
+        auto* diagnostics = static_cast<VtkDiagnostics*>(self);
+        if (event == vtkCommand::ErrorEvent) {
+            if (diagnostics->errors++ == 0 && callData)
+                diagnostics->firstError = static_cast<char const*>(callData);
+        } else {
+            ++diagnostics->warnings;
+        }
+    }
+};
+
+vtkSmartPointer<vtkCallbackCommand> observerOf(VtkDiagnostics& diagnostics) {
+    auto command = vtkSmartPointer<vtkCallbackCommand>::New();
+    command->SetCallback(&VtkDiagnostics::record);
+    command->SetClientData(&diagnostics);
+    return command;
+}
+
+void observe(vtkObject* object, vtkCallbackCommand* command) {
+    if (!object) return;
+    object->AddObserver(vtkCommand::ErrorEvent, command);
+    object->AddObserver(vtkCommand::WarningEvent, command);
+}
+
+/// The text of an ascii VTK file without its `<InformationKey name="L2_NORM_...">` elements.
+/// They only cache the range of a vector array's magnitude, and VTK 9.1 writes an infinite one as
+/// "inf", which its own reader then rejects: a vector whose norm overflows (any component beyond
+/// about 1e154) would make the whole file unreadable. Each element fills whole lines.
+std::string withoutNormRangeKeys(std::string const& text) {
+    static constexpr std::string_view open = "<InformationKey name=\"L2_NORM";
+    static constexpr std::string_view close = "</InformationKey>";
+    std::string out;
+    out.reserve(text.size());
+    std::size_t copied = 0;
+    for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, copied)) {
+        std::size_t const lineStart = text.find_last_not_of(' ', at - 1) + 1;
+        std::size_t end = text.find(close, at);
+        if (end == std::string::npos) break;
+        end += close.size();
+        if (end < text.size() && text[end] == '\n') ++end;
+        out.append(text, copied, lineStart - copied);
+        copied = end;
+    }
+    out.append(text, copied, std::string::npos);
+    return out;
+}
+
+}  // namespace
+
+void writePolyData(std::filesystem::path const& file, vtkPolyData* poly, FrameInfo info,
+                   WriteFormat format) {
+    vtkNew<vtkDoubleArray> time;
+    time->SetName("time");
+    time->InsertNextValue(info.time);
+    vtkNew<vtkTypeInt64Array> step;
+    step->SetName("step");
+    step->InsertNextValue(info.step);
+    vtkNew<vtkFieldData> fieldData;
+    fieldData->AddArray(time);
+    fieldData->AddArray(step);
+    poly->SetFieldData(fieldData);
+
+    VtkDiagnostics diagnostics;
+    auto command = observerOf(diagnostics);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    observe(writer, command.Get());
+    observe(writer->GetExecutive(), command.Get());
+    writer->SetInputData(poly);
+    writer->SetWriteToOutputString(true);
+    // UInt64 block headers: arrays over 4 GiB stay writable; ParaView reads both.
+    writer->SetHeaderTypeToUInt64();
+    if (format == WriteFormat::binary) {
+        writer->SetDataModeToAppended();
+        writer->SetEncodeAppendedData(false);  // raw bytes, not base64
+        writer->SetCompressorTypeToZLib();
+    } else {
+        writer->SetDataModeToAscii();
+        writer->SetCompressorTypeToNone();
+    }
+    if (writer->Write() != 1 || diagnostics.errors > 0) {
+        throw std::runtime_error(file.string() + ": cannot write VTK file" +
+                                 (diagnostics.firstError.empty() ? std::string()
+                                                                 : " (" + diagnostics.firstError + ")"));
+    }
+    if (format == WriteFormat::ascii) {
+        writeFileAtomically(file, withoutNormRangeKeys(writer->GetOutputString()));
+    } else {
+        // Appended files carry no such keys: ranges are computed after the XML header is out.
+        writeFileAtomically(file, writer->GetOutputString());
+    }
+}
+
+namespace {
+
+/// The dataset type named by the `<VTKFile type="...">` near the start of a file, or "" if the
+/// first few kilobytes have no such tag (not VTK XML). Also fails for a missing or empty file.
+std::string vtkFileType(std::filesystem::path const& file) {
+    std::error_code error;
+    auto const status = std::filesystem::status(file, error);
+    if (!std::filesystem::exists(status)) fail(file, "cannot read file (no such file)");
+    if (std::filesystem::is_directory(status)) fail(file, "cannot read file (it is a folder)");
+    std::ifstream in(file, std::ios::binary);
+    if (!in) fail(file, "cannot read file (cannot open it)");
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    if (head.empty()) fail(file, "cannot read file (it is empty)");
+    static std::regex const tag(R"(<VTKFile[^>]*\stype\s*=\s*["']([A-Za-z]+)["'])");
+    std::smatch match;
+    return std::regex_search(head, match, tag) ? match[1].str() : std::string();
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
+    std::string const type = vtkFileType(file);
+    if (!type.empty() && type != "PolyData") {
+        fail(file, "cannot read file (it is VTK XML " + type + ", expected PolyData)");
+    }
+    VtkDiagnostics diagnostics;
+    auto command = observerOf(diagnostics);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    observe(reader, command.Get());
+    observe(reader->GetExecutive(), command.Get());
+    reader->SetParserErrorObserver(command);
+    reader->SetReaderErrorObserver(command);
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkPolyData* output = reader->GetOutput();
+    if (diagnostics.errors > 0 || reader->GetErrorCode() != 0 || !output) {
+        fail(file, "cannot read file (not a VTK XML PolyData file or truncated)");
+    }
+    return output;
+}
+
+}  // namespace dem::vtkio::detail
