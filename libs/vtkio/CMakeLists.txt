@@ -2,6 +2,7 @@
 # VTK header, and VTK is linked PRIVATE, so nothing that uses dem::vtkio sees VTK.
 add_library(dem_vtkio
   src/AtomicWrite.cpp
+  src/Collection.cpp
   src/ContactFile.cpp
   src/NumericArrays.cpp
   src/ParticleFile.cpp

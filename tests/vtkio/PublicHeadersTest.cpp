@@ -1,6 +1,7 @@
 /// The public headers stand on their own without VTK: this test links dem::vtkio alone (no VTK
 /// include folders, architecture.md "the only target that links VTK") and still writes and reads.
 
+#include "dem/vtkio/Collection.hpp"
 #include "dem/vtkio/ContactFile.hpp"
 #include "dem/vtkio/FrameInfo.hpp"
 #include "dem/vtkio/ParticleFile.hpp"

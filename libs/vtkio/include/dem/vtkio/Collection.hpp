@@ -1,0 +1,26 @@
+#pragma once
+/// \file Collection.hpp
+/// ParaView collections: particles.pvd and contacts.pvd in the case root list the .vtp files of
+/// every time folder with their time values, so ParaView opens the run as one time series.
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dem::vtkio {
+
+/// Write a .pvd (`<VTKFile type="Collection">`) with one `<DataSet timestep=... file=...>` per
+/// entry (time value, file path relative to the .pvd such as "0.01/particles.vtp"), in the
+/// given order. Times are written in shortest round-trip form, so they read back exactly.
+/// The file is replaced atomically. Throws std::runtime_error if it cannot be written.
+void writeCollection(std::filesystem::path const& pvdFile,
+                     std::vector<std::pair<double, std::string>> const& entries);
+
+/// Rewrite caseRoot/particles.pvd and caseRoot/contacts.pvd from a time listing (time value,
+/// folder name relative to caseRoot): each lists, sorted by time, the folders that hold its
+/// .vtp. A collection that would list nothing is not written, and a stale one is removed.
+void updateCollections(std::filesystem::path const& caseRoot,
+                       std::vector<std::pair<double, std::string>> const& timeFolders);
+
+}  // namespace dem::vtkio
