@@ -41,7 +41,8 @@ ParticleArrays sixGrains() {
     for (Index i = 0; i < 6; ++i) {
         p.id[i] = i + 1;
         p.radius[i] = 0.001;
-        p.position.col(i) = Eigen::Vector3d(0.002 * static_cast<double>(i % 3), 0.002 * static_cast<double>(i / 3), 0.001);
+        p.position.col(i) = Eigen::Vector3d(0.002 * static_cast<double>(i % 3),
+                                            0.002 * static_cast<double>(i / 3), 0.001);
     }
     p.fixed[0] = 1;
     return p;
@@ -90,7 +91,9 @@ fs::path editedWithVtk(fs::path const& good, std::function<void(vtkPolyData*)> c
 fs::path truncated(fs::path const& good, double fraction) {
     std::string const text = test::fileText(good);
     fs::path const file = good.parent_path() / ("truncated-" + good.filename().string());
-    test::writeText(file, text.substr(0, static_cast<std::size_t>(fraction * static_cast<double>(text.size()))));
+    test::writeText(
+        file,
+        text.substr(0, static_cast<std::size_t>(fraction * static_cast<double>(text.size()))));
     return file;
 }
 
@@ -136,6 +139,16 @@ std::vector<BrokenFile> const brokenFiles = {
          return truncated(goodParticles(f, sixGrains(), WriteFormat::ascii), 0.6);
      },
      "cannot read file (not a VTK XML PolyData file or truncated)"},
+    {"ArrayShorterThanThePoints", Reader::particles,  // 3 points, 2 radii, VTK's reason kept
+     [](fs::path const& f) {
+         std::string text = test::fileText(fs::path(DEM_TEST_DATA_DIR) / "handmade_particles.vtp");
+         std::string const radii = "0.0005 0.0005 0.00075";
+         text.replace(text.find(radii), radii.size(), "0.0005 0.0005");
+         test::writeText(f / "particles.vtp", text);
+         return f / "particles.vtp";
+     },
+     "not a VTK XML PolyData file or truncated); VTK reports: Cannot read point data array "
+     "\"radius\""},
     {"GarbageBytes", Reader::particles,
      [](fs::path const& f) {
          std::mt19937_64 rng(99);
@@ -166,21 +179,23 @@ std::vector<BrokenFile> const brokenFiles = {
      "cannot read file (it is VTK XML UnstructuredGrid, expected PolyData)"},
     {"MissingRadius", Reader::particles,
      [](fs::path const& f) {
-         return editedWithVtk(goodParticles(f, sixGrains(), WriteFormat::ascii),
-                              [](vtkPolyData* poly) { poly->GetPointData()->RemoveArray("radius"); });
+         return editedWithVtk(
+             goodParticles(f, sixGrains(), WriteFormat::ascii),
+             [](vtkPolyData* poly) { poly->GetPointData()->RemoveArray("radius"); });
      },
      "missing point array 'radius' (expected Float64, 1 component)"},
     {"TwoComponentVelocity", Reader::particles,
      [](fs::path const& f) {
-         return editedWithVtk(goodParticles(f, sixGrains(), WriteFormat::ascii), [](vtkPolyData* poly) {
-             vtkNew<vtkDoubleArray> velocity;
-             velocity->SetName("velocity");
-             velocity->SetNumberOfComponents(2);
-             velocity->SetNumberOfTuples(poly->GetNumberOfPoints());
-             velocity->Fill(0.0);
-             poly->GetPointData()->RemoveArray("velocity");
-             poly->GetPointData()->AddArray(velocity);
-         });
+         return editedWithVtk(goodParticles(f, sixGrains(), WriteFormat::ascii),
+                              [](vtkPolyData* poly) {
+                                  vtkNew<vtkDoubleArray> velocity;
+                                  velocity->SetName("velocity");
+                                  velocity->SetNumberOfComponents(2);
+                                  velocity->SetNumberOfTuples(poly->GetNumberOfPoints());
+                                  velocity->Fill(0.0);
+                                  poly->GetPointData()->RemoveArray("velocity");
+                                  poly->GetPointData()->AddArray(velocity);
+                              });
      },
      "point array 'velocity' has 2 components, expected 3"},
     {"DuplicateId", Reader::particles,
@@ -193,13 +208,15 @@ std::vector<BrokenFile> const brokenFiles = {
      "duplicate grain id 17"},
     {"NonIntegerId", Reader::particles,
      [](fs::path const& f) {
-         return editedWithVtk(goodParticles(f, sixGrains(), WriteFormat::ascii), [](vtkPolyData* poly) {
-             vtkNew<vtkDoubleArray> id;
-             id->SetName("id");
-             for (double v : {1.0, 1.5, 3.0, 4.0, 5.0, 6.0}) id->InsertNextValue(v);
-             poly->GetPointData()->RemoveArray("id");
-             poly->GetPointData()->AddArray(id);
-         });
+         return editedWithVtk(goodParticles(f, sixGrains(), WriteFormat::ascii),
+                              [](vtkPolyData* poly) {
+                                  vtkNew<vtkDoubleArray> id;
+                                  id->SetName("id");
+                                  for (double v : {1.0, 1.5, 3.0, 4.0, 5.0, 6.0})
+                                      id->InsertNextValue(v);
+                                  poly->GetPointData()->RemoveArray("id");
+                                  poly->GetPointData()->AddArray(id);
+                              });
      },
      "id of point 1 is 1.5 (must be an integer)"},
     {"ZeroRadius", Reader::particles,
@@ -261,14 +278,15 @@ std::vector<BrokenFile> const brokenFiles = {
      "fixed of grain 2 is 2 (must be 0 or 1)"},
     {"TimeWithTwoValues", Reader::particles,
      [](fs::path const& f) {
-         return editedWithVtk(goodParticles(f, sixGrains(), WriteFormat::ascii), [](vtkPolyData* poly) {
-             vtkNew<vtkDoubleArray> time;
-             time->SetName("time");
-             time->InsertNextValue(0.1);
-             time->InsertNextValue(0.2);
-             poly->GetFieldData()->RemoveArray("time");
-             poly->GetFieldData()->AddArray(time);
-         });
+         return editedWithVtk(goodParticles(f, sixGrains(), WriteFormat::ascii),
+                              [](vtkPolyData* poly) {
+                                  vtkNew<vtkDoubleArray> time;
+                                  time->SetName("time");
+                                  time->InsertNextValue(0.1);
+                                  time->InsertNextValue(0.2);
+                                  poly->GetFieldData()->RemoveArray("time");
+                                  poly->GetFieldData()->AddArray(time);
+                              });
      },
      "field data 'time' must hold one number"},
     {"ContactsReadAsParticles", Reader::particles,
@@ -279,8 +297,9 @@ std::vector<BrokenFile> const brokenFiles = {
      "missing cell array 'ids' (expected Int64, 2 components)"},
     {"MissingBridge", Reader::contacts,
      [](fs::path const& f) {
-         return editedWithVtk(goodContacts(f, threePairs()),
-                              [](vtkPolyData* poly) { poly->GetCellData()->RemoveArray("bridge"); });
+         return editedWithVtk(goodContacts(f, threePairs()), [](vtkPolyData* poly) {
+             poly->GetCellData()->RemoveArray("bridge");
+         });
      },
      "missing cell array 'bridge' (expected UInt8, 1 component)"},
     {"OneComponentIds", Reader::contacts,
@@ -327,7 +346,9 @@ std::vector<BrokenFile> const brokenFiles = {
      "cannot read file (not a VTK XML PolyData file or truncated)"},
 };
 
-void PrintTo(BrokenFile const& broken, std::ostream* out) { *out << broken.name; }
+void PrintTo(BrokenFile const& broken, std::ostream* out) {
+    *out << broken.name;
+}
 
 class BrokenFileTest : public ::testing::TestWithParam<BrokenFile> {};
 
@@ -349,8 +370,8 @@ TEST_P(BrokenFileTest, GivesOneMessageNamingTheFileAndTheProblem) {
     } catch (caseio::InputError const& error) {
         message = error.what();
     }
-    std::string const printed = ::testing::internal::GetCapturedStdout() +
-                                ::testing::internal::GetCapturedStderr();
+    std::string const printed =
+        ::testing::internal::GetCapturedStdout() + ::testing::internal::GetCapturedStderr();
     EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
     EXPECT_NE(message.find(broken.expected), std::string::npos)
         << "message: " << message << "\nexpected to contain: " << broken.expected;

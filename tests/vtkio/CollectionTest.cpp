@@ -42,7 +42,8 @@ Entries parseCollection(std::filesystem::path const& pvd) {
         // Parsed as text with from_chars (exact), not through VTK's own number reading.
         std::string const timestep = dataSet->GetAttribute("timestep");
         double time = 0;
-        auto const result = std::from_chars(timestep.data(), timestep.data() + timestep.size(), time);
+        auto const result =
+            std::from_chars(timestep.data(), timestep.data() + timestep.size(), time);
         EXPECT_EQ(result.ptr, timestep.data() + timestep.size()) << timestep;
         entries.emplace_back(time, dataSet->GetAttribute("file"));
     }
@@ -84,8 +85,9 @@ TEST(Collection, UpdateListsTheTimeFoldersThatHoldEachFile) {
     for (std::string const name : {"0.01", "0.02"})
         test::writeText(root / name / "contacts.vtp", "stand-in");
 
-    updateCollections(root.path(),
-                      {{0.0, "0"}, {0.01, "0.01"}, {1e-05, "1e-05"}, {0.02, "0.02"}, {0.03, "0.03"}});
+    updateCollections(
+        root.path(),
+        {{0.0, "0"}, {0.01, "0.01"}, {1e-05, "1e-05"}, {0.02, "0.02"}, {0.03, "0.03"}});
 
     Entries const particles = parseCollection(root / "particles.pvd");
     Entries const expectedParticles = {{0.0, "0/particles.vtp"},
@@ -111,7 +113,8 @@ TEST(Collection, UpdateRemovesACollectionThatWouldListNothing) {
 TEST(Collection, ReplacesAnOlderCollection) {
     ScratchFolder folder;
     writeCollection(folder / "particles.pvd", {{0.0, "0/particles.vtp"}});
-    writeCollection(folder / "particles.pvd", {{0.0, "0/particles.vtp"}, {0.5, "0.5/particles.vtp"}});
+    writeCollection(folder / "particles.pvd",
+                    {{0.0, "0/particles.vtp"}, {0.5, "0.5/particles.vtp"}});
     EXPECT_EQ(parseCollection(folder / "particles.pvd").size(), 2u);
     // Only the .pvd is left: no temporary beside it.
     EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()),

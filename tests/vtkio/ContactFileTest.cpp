@@ -21,8 +21,8 @@
 namespace dem::vtkio {
 namespace {
 
-using test::ScratchFolder;
 using test::sameBits;
+using test::ScratchFolder;
 
 // 300 grains and 900 pairs (about 6 contacts per grain in a dense packing, 2 x 900 / 300).
 constexpr Index grainCount = 300;
@@ -84,7 +84,11 @@ TEST_P(ContactRoundTrip, ShowsTheContractArraysToVtk) {
     EXPECT_EQ(poly->GetPoints()->GetDataType(), VTK_DOUBLE);
     for (vtkIdType k = 0; k < pairCount; k += 97) EXPECT_EQ(poly->GetCellType(k), VTK_LINE);
 
-    struct Expected { char const* name; int type; int components; };
+    struct Expected {
+        char const* name;
+        int type;
+        int components;
+    };
     for (Expected const e :
          {Expected{"ids", VTK_TYPE_INT64, 2}, Expected{"normalForce", VTK_DOUBLE, 1},
           Expected{"tangentialForce", VTK_DOUBLE, 3}, Expected{"tangentialSpring", VTK_DOUBLE, 3},
@@ -101,9 +105,11 @@ TEST_P(ContactRoundTrip, ShowsTheContractArraysToVtk) {
     EXPECT_EQ(poly->GetFieldData()->GetArray("step")->GetDataType(), VTK_TYPE_INT64);
 
     std::string const text = test::fileText(folder / "contacts.vtp");
-    for (auto const& [name, type] :
-         {std::pair{"ids", "Int64"}, {"normalForce", "Float64"}, {"tangentialForce", "Float64"},
-          {"tangentialSpring", "Float64"}, {"bridge", "UInt8"}}) {
+    for (auto const& [name, type] : {std::pair{"ids", "Int64"},
+                                     {"normalForce", "Float64"},
+                                     {"tangentialForce", "Float64"},
+                                     {"tangentialSpring", "Float64"},
+                                     {"bridge", "UInt8"}}) {
         std::regex const header("<DataArray type=\"" + std::string(type) + "\" Name=\"" + name +
                                 "\"");
         EXPECT_TRUE(std::regex_search(text, header)) << name << " should be " << type;
@@ -129,19 +135,19 @@ TEST(ContactFile, BinaryIsAppendedRawAndZlibCompressed) {
     EXPECT_NE(text.find("<AppendedData encoding=\"raw\">"), std::string::npos);
 }
 
-/// Two grains 0.1 mm and 0.5 mm either side of the x seam of a 28.6 mm periodic box (constant/domain of
-/// case-format.md), and a pair across the y seam: each line runs from grain i to the image of j
-/// nearest to i, a 0.6 mm line over the seam, not a 28 mm one across the box.
+/// Two grains 0.1 mm and 0.5 mm either side of the x seam of a 28.6 mm periodic box
+/// (constant/domain of case-format.md), and a pair across the y seam: each line runs from grain i
+/// to the image of j nearest to i, a 0.6 mm line over the seam, not a 28 mm one across the box.
 TEST(ContactFile, DrawsPairsAcrossASeamToTheNearestImage) {
     ScratchFolder folder;
     Box const box{0.0286, 0.0286};
     ParticleArrays p;
     p.resize(4);
     p.id = {10, 11, 12, 13};
-    p.position.col(0) = Eigen::Vector3d(0.0285, 0.010, 0.002);  // 0.1 mm left of x = 0.0286
-    p.position.col(1) = Eigen::Vector3d(0.0005, 0.010, 0.002);  // 0.5 mm right of x = 0
-    p.position.col(2) = Eigen::Vector3d(0.015, 0.0002, 0.004);  // just above y = 0
-    p.position.col(3) = Eigen::Vector3d(0.015, 0.0280, 0.0045); // just below y = 0.0286
+    p.position.col(0) = Eigen::Vector3d(0.0285, 0.010, 0.002);   // 0.1 mm left of x = 0.0286
+    p.position.col(1) = Eigen::Vector3d(0.0005, 0.010, 0.002);   // 0.5 mm right of x = 0
+    p.position.col(2) = Eigen::Vector3d(0.015, 0.0002, 0.004);   // just above y = 0
+    p.position.col(3) = Eigen::Vector3d(0.015, 0.0280, 0.0045);  // just below y = 0.0286
     ContactArrays c;
     c.resize(3);
     c.ids = {{10, 11}, {13, 12}, {10, 12}};  // the third does not cross: drawn as is
@@ -166,9 +172,9 @@ TEST(ContactFile, DrawsPairsAcrossASeamToTheNearestImage) {
     EXPECT_EQ(end(1, 0), p.position.col(3));
     EXPECT_NEAR(end(1, 1).y(), 0.0002 + 0.0286, 1e-15);
     EXPECT_EQ(end(1, 1).z(), 0.004);
-    // Pair (10, 12): nearest image is the grain itself.
+    // Pair (10, 12): nearest image is the grain itself, exactly.
     EXPECT_EQ(end(2, 0), p.position.col(0));
-    EXPECT_NEAR((end(2, 1) - p.position.col(2)).norm(), 0.0, 1e-15);
+    EXPECT_EQ(end(2, 1), p.position.col(2));
 }
 
 TEST(ContactFile, RefusesAPairWithAGrainThatIsNotThere) {
@@ -179,9 +185,9 @@ TEST(ContactFile, RefusesAPairWithAGrainThatIsNotThere) {
     ContactArrays c;
     c.resize(1);
     c.ids = {{1, 99}};
-    EXPECT_THROW(writeContacts(folder / "contacts.vtp", c, p, Box{}, someFrame,
-                               WriteFormat::binary),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        writeContacts(folder / "contacts.vtp", c, p, Box{}, someFrame, WriteFormat::binary),
+        std::invalid_argument);
     EXPECT_FALSE(std::filesystem::exists(folder / "contacts.vtp"));
 }
 

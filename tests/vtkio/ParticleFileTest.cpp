@@ -18,8 +18,8 @@
 namespace dem::vtkio {
 namespace {
 
-using test::ScratchFolder;
 using test::sameBits;
+using test::ScratchFolder;
 
 // 300 grains: "a few hundred" of the brief, enough to draw many exponents and both flags.
 constexpr Index grainCount = 300;
@@ -43,7 +43,8 @@ TEST_P(ParticleRoundTrip, KeepsEveryValueBitForBit) {
         for (int d = 0; d < 3; ++d) {
             EXPECT_TRUE(sameBits(q.position(d, i), p.position(d, i))) << "grain " << i;
             EXPECT_TRUE(sameBits(q.velocity(d, i), p.velocity(d, i))) << "grain " << i;
-            EXPECT_TRUE(sameBits(q.angularVelocity(d, i), p.angularVelocity(d, i))) << "grain " << i;
+            EXPECT_TRUE(sameBits(q.angularVelocity(d, i), p.angularVelocity(d, i)))
+                << "grain " << i;
         }
     }
     EXPECT_TRUE(frame.hasTime);
@@ -80,11 +81,15 @@ TEST_P(ParticleRoundTrip, ShowsTheContractArraysToVtk) {
 
     // XML "Int64" comes back as vtkTypeInt64Array, which is VTK_LONG_LONG where long long is the
     // 64-bit type (vtkType.h): not VTK_ID_TYPE, whatever array type was written.
-    struct Expected { char const* name; int type; int components; };
-    for (Expected const e : {Expected{"id", VTK_TYPE_INT64, 1}, Expected{"radius", VTK_DOUBLE, 1},
-                             Expected{"velocity", VTK_DOUBLE, 3},
-                             Expected{"angularVelocity", VTK_DOUBLE, 3},
-                             Expected{"fixed", VTK_UNSIGNED_CHAR, 1}}) {
+    struct Expected {
+        char const* name;
+        int type;
+        int components;
+    };
+    for (Expected const e :
+         {Expected{"id", VTK_TYPE_INT64, 1}, Expected{"radius", VTK_DOUBLE, 1},
+          Expected{"velocity", VTK_DOUBLE, 3}, Expected{"angularVelocity", VTK_DOUBLE, 3},
+          Expected{"fixed", VTK_UNSIGNED_CHAR, 1}}) {
         vtkDataArray* array = poly->GetPointData()->GetArray(e.name);
         ASSERT_NE(array, nullptr) << e.name;
         EXPECT_EQ(array->GetDataType(), e.type) << e.name;
@@ -116,10 +121,13 @@ TEST_P(ParticleRoundTrip, NamesTheContractTypesInTheXml) {
     ScratchFolder folder;
     writeParticles(folder / "particles.vtp", test::randomParticles(10, 1), someFrame, GetParam());
     std::string const text = test::fileText(folder / "particles.vtp");
-    for (auto const& [name, type] :
-         {std::pair{"id", "Int64"}, {"radius", "Float64"}, {"velocity", "Float64"},
-          {"angularVelocity", "Float64"}, {"fixed", "UInt8"}, {"time", "Float64"},
-          {"step", "Int64"}}) {
+    for (auto const& [name, type] : {std::pair{"id", "Int64"},
+                                     {"radius", "Float64"},
+                                     {"velocity", "Float64"},
+                                     {"angularVelocity", "Float64"},
+                                     {"fixed", "UInt8"},
+                                     {"time", "Float64"},
+                                     {"step", "Int64"}}) {
         std::regex const header("<DataArray type=\"" + std::string(type) + "\" Name=\"" + name +
                                 "\"");
         EXPECT_TRUE(std::regex_search(text, header)) << name << " should be " << type;
@@ -165,10 +173,14 @@ TEST(ParticleFile, AsciiIsInlineText) {
 /// failures of a fixed 6-, 11- or 15-digit format.
 TEST(ParticleFile, AsciiKeepsDoublesThatShortFormatsLose) {
     ScratchFolder folder;
-    std::vector<double> const hard = {0.1 + 0.2, 1.0 / 3.0, 5e-324 /* smallest subnormal */,
+    std::vector<double> const hard = {0.1 + 0.2,
+                                      1.0 / 3.0,
+                                      5e-324 /* smallest subnormal */,
                                       2.2250738585072014e-308 /* smallest normal */,
                                       1.7976931348623157e308 /* largest */,
-                                      123456789.12345679, 1e-5, -2.5e-7};
+                                      123456789.12345679,
+                                      1e-5,
+                                      -2.5e-7};
     ParticleArrays p;
     p.resize(static_cast<Index>(hard.size()));
     for (std::size_t i = 0; i < hard.size(); ++i) {

@@ -62,7 +62,9 @@ private:
 
 /// True if a and b have the same bits (so -0.0 differs from 0.0, and the test of "exact" is
 /// stricter than ==).
-inline bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+inline bool sameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 /// A finite double drawn from all 2^64 bit patterns: every exponent, subnormals and signs, the
 /// hardest test of a text round trip.
@@ -103,8 +105,8 @@ inline ParticleArrays randomParticles(Index n, std::uint64_t seed) {
     return p;
 }
 
-/// n distinct pairs between random distinct grains of p (n well below the number of pairs), with arbitrary finite doubles for the forces and
-/// springs (every bit pattern) and random bridge flags.
+/// n distinct pairs between random distinct grains of p (n well below the number of pairs), with
+/// arbitrary finite doubles for the forces and springs (every bit pattern) and random bridge flags.
 inline ContactArrays randomContacts(ParticleArrays const& p, Index n, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     ContactArrays c;

@@ -47,7 +47,11 @@ void writeContacts(std::filesystem::path const& file, ContactArrays const& c,
                                         pairText(c.ids[k]) + " names a grain that is not there");
         }
         Eigen::Vector3d const ri = p.position.col(i);
-        Eigen::Vector3d const rj = ri - box.minimumImage(ri - p.position.col(j));
+        Eigen::Vector3d const separation = ri - p.position.col(j);
+        Eigen::Vector3d const image = box.minimumImage(separation);
+        // Not across a seam: r_j itself (ri - (ri - rj) may differ from rj in the last bit).
+        Eigen::Vector3d const rj =
+            image == separation ? Eigen::Vector3d(p.position.col(j)) : Eigen::Vector3d(ri - image);
         ends->SetTuple(2 * k, ri.data());
         ends->SetTuple(2 * k + 1, rj.data());
     }
@@ -150,7 +154,8 @@ ContactFrame readContactsFrame(std::filesystem::path const& file) {
             fail(file, "bridge of " + pair + " is " + std::to_string(flag) + " (must be 0 or 1)");
         }
         c.bridge[k] = static_cast<std::uint8_t>(flag);
-        if (!std::isfinite(c.normalForce[k])) fail(file, "normalForce of " + pair + " is not finite");
+        if (!std::isfinite(c.normalForce[k]))
+            fail(file, "normalForce of " + pair + " is not finite");
         if (!c.tangentialForce.col(k).allFinite()) {
             fail(file, "tangentialForce of " + pair + " is not finite");
         }

@@ -61,8 +61,8 @@ vtkDataArray* requireArray(std::filesystem::path const& file, vtkDataSetAttribut
                        ", expected a number type (" + std::string(expectedType) + ")");
     }
     if (array->GetNumberOfComponents() != components) {
-        fail(file, label + " has " + componentText(array->GetNumberOfComponents()) +
-                       ", expected " + std::to_string(components));
+        fail(file, label + " has " + componentText(array->GetNumberOfComponents()) + ", expected " +
+                       std::to_string(components));
     }
     if (array->GetNumberOfTuples() != tuples) {
         fail(file, label + " has " + std::to_string(array->GetNumberOfTuples()) +
@@ -74,9 +74,8 @@ vtkDataArray* requireArray(std::filesystem::path const& file, vtkDataSetAttribut
 
 std::vector<double> toDoubles(vtkDataArray* array) {
     std::vector<double> out;
-    visitNumeric(array, [&](auto const* values, vtkIdType count) {
-        out.assign(values, values + count);
-    });
+    visitNumeric(array,
+                 [&](auto const* values, vtkIdType count) { out.assign(values, values + count); });
     return out;
 }
 

@@ -30,7 +30,9 @@ bool visitNumeric(vtkDataArray* array, Visitor&& visit) {
         case VTK_SIGNED_CHAR: visit(static_cast<signed char const*>(data), count); return true;
         case VTK_UNSIGNED_CHAR: visit(static_cast<unsigned char const*>(data), count); return true;
         case VTK_SHORT: visit(static_cast<short const*>(data), count); return true;
-        case VTK_UNSIGNED_SHORT: visit(static_cast<unsigned short const*>(data), count); return true;
+        case VTK_UNSIGNED_SHORT:
+            visit(static_cast<unsigned short const*>(data), count);
+            return true;
         case VTK_INT: visit(static_cast<int const*>(data), count); return true;
         case VTK_UNSIGNED_INT: visit(static_cast<unsigned int const*>(data), count); return true;
         case VTK_LONG: visit(static_cast<long const*>(data), count); return true;

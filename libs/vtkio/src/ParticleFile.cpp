@@ -119,8 +119,8 @@ ParticleFrame readParticles(std::filesystem::path const& file) {
         }
         std::int64_t const flag = fixed.values[i];
         if (flag != 0 && flag != 1) {
-            fail(file, "fixed of " + grain(i) + " is " + std::to_string(flag) +
-                           " (must be 0 or 1)");
+            fail(file,
+                 "fixed of " + grain(i) + " is " + std::to_string(flag) + " (must be 0 or 1)");
         }
         p.fixed[i] = static_cast<std::uint8_t>(flag);
 
@@ -129,8 +129,10 @@ ParticleFrame readParticles(std::filesystem::path const& file) {
             fail(file, "radius of " + grain(i) + " is " + detail::shortestText(r) +
                            " (must be > 0 and finite)");
         }
-        if (!p.position.col(i).allFinite()) fail(file, "position of " + grain(i) + " is not finite");
-        if (!p.velocity.col(i).allFinite()) fail(file, "velocity of " + grain(i) + " is not finite");
+        if (!p.position.col(i).allFinite())
+            fail(file, "position of " + grain(i) + " is not finite");
+        if (!p.velocity.col(i).allFinite())
+            fail(file, "velocity of " + grain(i) + " is not finite");
         if (!p.angularVelocity.col(i).allFinite()) {
             fail(file, "angularVelocity of " + grain(i) + " is not finite");
         }

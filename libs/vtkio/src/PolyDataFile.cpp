@@ -13,6 +13,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cctype>
 #include <fstream>
 #include <regex>
 #include <stdexcept>
@@ -111,9 +112,9 @@ void writePolyData(std::filesystem::path const& file, vtkPolyData* poly, FrameIn
         writer->SetCompressorTypeToNone();
     }
     if (writer->Write() != 1 || diagnostics.errors > 0) {
-        throw std::runtime_error(file.string() + ": cannot write VTK file" +
-                                 (diagnostics.firstError.empty() ? std::string()
-                                                                 : " (" + diagnostics.firstError + ")"));
+        throw std::runtime_error(
+            file.string() + ": cannot write VTK file" +
+            (diagnostics.firstError.empty() ? std::string() : " (" + diagnostics.firstError + ")"));
     }
     if (format == WriteFormat::ascii) {
         writeFileAtomically(file, withoutNormRangeKeys(writer->GetOutputString()));
@@ -143,6 +144,25 @@ std::string vtkFileType(std::filesystem::path const& file) {
     return std::regex_search(head, match, tag) ? match[1].str() : std::string();
 }
 
+/// The gist of a VTK error message, on one line: "ERROR: In <source>, line <n>\n<Class>
+/// (0x...): <text>\n\n" becomes "<text>" with runs of white space made single spaces.
+std::string vtkReason(std::string const& message) {
+    static std::regex const sourceObject(R"(^\s*[A-Za-z_][A-Za-z0-9_]* \(0x[0-9a-fA-F]+\): )");
+    std::size_t const firstLineEnd = message.find('\n');
+    bool const hasSourceLine =
+        message.rfind("ERROR: In ", 0) == 0 && firstLineEnd != std::string::npos;
+    std::string const text = std::regex_replace(
+        hasSourceLine ? message.substr(firstLineEnd + 1) : message, sourceObject, "");
+    std::string out;
+    for (char ch : text) {
+        bool const space = std::isspace(static_cast<unsigned char>(ch)) != 0;
+        if (space && (out.empty() || out.back() == ' ')) continue;
+        out += space ? ' ' : ch;
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
+
 }  // namespace
 
 vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
@@ -161,7 +181,9 @@ vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
     reader->Update();
     vtkPolyData* output = reader->GetOutput();
     if (diagnostics.errors > 0 || reader->GetErrorCode() != 0 || !output) {
-        fail(file, "cannot read file (not a VTK XML PolyData file or truncated)");
+        std::string const reason = vtkReason(diagnostics.firstError);
+        fail(file, "cannot read file (not a VTK XML PolyData file or truncated)" +
+                       (reason.empty() ? std::string() : "; VTK reports: " + reason));
     }
     return output;
 }

@@ -28,9 +28,9 @@ void writeContacts(std::filesystem::path const& file, ContactArrays const& c,
 /// What readContactsFrame found: the pairs, and the field data where the file has it.
 struct ContactFrame {
     ContactArrays contacts;
-    FrameInfo info;             ///< zero where the file lacks `time` / `step`
-    bool hasTime = false;       ///< the file has field data `time`
-    bool hasStep = false;       ///< the file has field data `step`
+    FrameInfo info;        ///< zero where the file lacks `time` / `step`
+    bool hasTime = false;  ///< the file has field data `time`
+    bool hasStep = false;  ///< the file has field data `step`
 };
 
 /// Read a contacts.vtp. As strict as readParticles: every contract cell array must be present

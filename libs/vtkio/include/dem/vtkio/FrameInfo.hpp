@@ -8,8 +8,8 @@ namespace dem::vtkio {
 
 /// Stored as the field-data arrays `time` (Float64, 1 tuple) and `step` (Int64, 1 tuple).
 struct FrameInfo {
-    double time = 0;         ///< simulated time [s]
-    std::int64_t step = 0;   ///< time-step count since the start of the run
+    double time = 0;        ///< simulated time [s]
+    std::int64_t step = 0;  ///< time-step count since the start of the run
 };
 
 }  // namespace dem::vtkio

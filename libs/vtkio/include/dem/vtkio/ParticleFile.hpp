@@ -22,10 +22,10 @@ void writeParticles(std::filesystem::path const& file, ParticleArrays const& p, 
 
 /// What readParticles found: the grains, and the field data where the file has it.
 struct ParticleFrame {
-    ParticleArrays particles;   ///< mass, invMass and invInertia are zero (set from the density)
-    FrameInfo info;             ///< zero where the file lacks `time` / `step`
-    bool hasTime = false;       ///< the file has field data `time`
-    bool hasStep = false;       ///< the file has field data `step`
+    ParticleArrays particles;  ///< mass, invMass and invInertia are zero (set from the density)
+    FrameInfo info;            ///< zero where the file lacks `time` / `step`
+    bool hasTime = false;      ///< the file has field data `time`
+    bool hasStep = false;      ///< the file has field data `step`
 };
 
 /// Read a particles.vtp written by writeParticles or by hand with any VTK tool. Any numeric
