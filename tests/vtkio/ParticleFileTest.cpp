@@ -14,11 +14,13 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <regex>
+#include <stdexcept>
 
 namespace dem::vtkio {
 namespace {
 
 using test::sameBits;
+namespace fs = std::filesystem;
 using test::ScratchFolder;
 
 // 300 grains: "a few hundred" of the brief, enough to draw many exponents and both flags.
@@ -214,6 +216,18 @@ TEST(ParticleFile, NegativeZeroKeepsItsSignInBinaryOnly) {
     EXPECT_TRUE(std::signbit(binary));
     EXPECT_EQ(ascii, 0.0);
     EXPECT_FALSE(std::signbit(ascii));  // documents VTK's behaviour; flip if VTK starts keeping it
+}
+
+TEST(ParticleFile, AWriteThatFailsNamesTheFileAndLeavesNothing) {
+    ScratchFolder folder;
+    fs::path const file = folder / "no-such-folder" / "particles.vtp";
+    try {
+        writeParticles(file, test::randomParticles(5, 2), someFrame, WriteFormat::binary);
+        ADD_FAILURE() << "no error";
+    } catch (std::runtime_error const& error) {
+        EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
+    }
+    EXPECT_TRUE(fs::is_empty(folder.path()));
 }
 
 /// tests/vtkio/data/handmade_particles.vtp, written by hand as a text file: Int32 ids, Float32

@@ -79,6 +79,25 @@ std::string withoutNormRangeKeys(std::string const& text) {
     return out;
 }
 
+/// The gist of a VTK error message, on one line: "ERROR: In <source>, line <n>\n<Class>
+/// (0x...): <text>\n\n" becomes "<text>" with runs of white space made single spaces.
+std::string vtkReason(std::string const& message) {
+    static std::regex const sourceObject(R"(^\s*[A-Za-z_][A-Za-z0-9_]* \(0x[0-9a-fA-F]+\): )");
+    std::size_t const firstLineEnd = message.find('\n');
+    bool const hasSourceLine =
+        message.rfind("ERROR: In ", 0) == 0 && firstLineEnd != std::string::npos;
+    std::string const text = std::regex_replace(
+        hasSourceLine ? message.substr(firstLineEnd + 1) : message, sourceObject, "");
+    std::string out;
+    for (char ch : text) {
+        bool const space = std::isspace(static_cast<unsigned char>(ch)) != 0;
+        if (space && (out.empty() || out.back() == ' ')) continue;
+        out += space ? ' ' : ch;
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
+
 }  // namespace
 
 void writePolyData(std::filesystem::path const& file, vtkPolyData* poly, FrameInfo info,
@@ -112,14 +131,14 @@ void writePolyData(std::filesystem::path const& file, vtkPolyData* poly, FrameIn
         writer->SetCompressorTypeToNone();
     }
     if (writer->Write() != 1 || diagnostics.errors > 0) {
-        throw std::runtime_error(
-            file.string() + ": cannot write VTK file" +
-            (diagnostics.firstError.empty() ? std::string() : " (" + diagnostics.firstError + ")"));
+        std::string const reason = vtkReason(diagnostics.firstError);
+        throw std::runtime_error(file.string() + ": cannot write VTK file" +
+                                 (reason.empty() ? std::string() : "; VTK reports: " + reason));
     }
     if (format == WriteFormat::ascii) {
         writeFileAtomically(file, withoutNormRangeKeys(writer->GetOutputString()));
     } else {
-        // Appended files carry no such keys: ranges are computed after the XML header is out.
+        // VTK 9.1 writes no such keys in appended mode.
         writeFileAtomically(file, writer->GetOutputString());
     }
 }
@@ -142,25 +161,6 @@ std::string vtkFileType(std::filesystem::path const& file) {
     static std::regex const tag(R"(<VTKFile[^>]*\stype\s*=\s*["']([A-Za-z]+)["'])");
     std::smatch match;
     return std::regex_search(head, match, tag) ? match[1].str() : std::string();
-}
-
-/// The gist of a VTK error message, on one line: "ERROR: In <source>, line <n>\n<Class>
-/// (0x...): <text>\n\n" becomes "<text>" with runs of white space made single spaces.
-std::string vtkReason(std::string const& message) {
-    static std::regex const sourceObject(R"(^\s*[A-Za-z_][A-Za-z0-9_]* \(0x[0-9a-fA-F]+\): )");
-    std::size_t const firstLineEnd = message.find('\n');
-    bool const hasSourceLine =
-        message.rfind("ERROR: In ", 0) == 0 && firstLineEnd != std::string::npos;
-    std::string const text = std::regex_replace(
-        hasSourceLine ? message.substr(firstLineEnd + 1) : message, sourceObject, "");
-    std::string out;
-    for (char ch : text) {
-        bool const space = std::isspace(static_cast<unsigned char>(ch)) != 0;
-        if (space && (out.empty() || out.back() == ' ')) continue;
-        out += space ? ' ' : ch;
-    }
-    while (!out.empty() && out.back() == ' ') out.pop_back();
-    return out;
 }
 
 }  // namespace
