@@ -1,0 +1,17 @@
+# Case I/O: OpenFOAM-style dictionaries, case directories and time folders, atomic writes,
+# plain-text tables and the command line shared by the five applications (case-format.md).
+add_library(dem_caseio
+  src/AtomicFile.cpp
+  src/AtomicDirectory.cpp
+  src/Dictionary.cpp
+  src/DictionaryParser.cpp
+  src/DictionaryWriter.cpp
+  src/EditDistance.cpp
+  src/Lexer.cpp
+  src/NumberText.cpp
+  src/Range.cpp)
+add_library(dem::caseio ALIAS dem_caseio)
+target_include_directories(dem_caseio
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(dem_caseio PUBLIC dem::core Eigen3::Eigen Boost::program_options)

@@ -1,0 +1,39 @@
+#pragma once
+/// \file Lexer.hpp
+/// Splits the text of an OpenFOAM-syntax dictionary into tokens, dropping whitespace and both
+/// kinds of comment. Internal to dem_caseio.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dem::caseio::detail {
+
+struct LexToken {
+    enum class Kind {
+        word,        ///< a keyword, a number or a bare word: everything up to a delimiter
+        string,      ///< a "quoted string"; text holds its content, escapes resolved
+        openBrace,   ///< {
+        closeBrace,  ///< }
+        openParen,   ///< (
+        closeParen,  ///< )
+        semicolon,   ///< ;
+        end,         ///< the end of the text (always the last token)
+    };
+    Kind kind = Kind::end;
+    std::string text;
+    int line = 0;  ///< 1-based line on which the token starts
+};
+
+/// The tokens of `text`, ending with one `end` token. Throws InputError, prefixed with
+/// `displayName` and the line, for a control character or invalid UTF-8 (a binary file), an
+/// unterminated comment or an unterminated string.
+std::vector<LexToken> tokenize(std::string_view text, std::string const& displayName);
+
+/// True if `text` is well-formed UTF-8 (ASCII included).
+bool isValidUtf8(std::string_view text);
+
+/// True if `c` ends a bare word: whitespace, one of ;{}()" or a character that tokenize rejects.
+bool isWordDelimiter(char c);
+
+}  // namespace dem::caseio::detail
