@@ -3,13 +3,16 @@
 add_library(dem_caseio
   src/AtomicFile.cpp
   src/AtomicDirectory.cpp
+  src/CaseDirectory.cpp
   src/Dictionary.cpp
   src/DictionaryParser.cpp
   src/DictionaryWriter.cpp
   src/EditDistance.cpp
   src/Lexer.cpp
   src/NumberText.cpp
-  src/Range.cpp)
+  src/Range.cpp
+  src/TimeName.cpp
+  src/TimeSelection.cpp)
 add_library(dem::caseio ALIAS dem_caseio)
 target_include_directories(dem_caseio
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -3,3 +3,6 @@
 dem_add_test(caseio DictionaryRead dem::caseio)
 dem_add_test(caseio DictionaryErrors dem::caseio)
 dem_add_test(caseio DictionaryWrite dem::caseio)
+dem_add_test(caseio TimeNames dem::caseio)
+dem_add_test(caseio CaseDirectoryTimes dem::caseio)
+dem_add_test(caseio AtomicWrites dem::caseio)
