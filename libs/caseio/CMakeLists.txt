@@ -3,14 +3,17 @@
 add_library(dem_caseio
   src/AtomicFile.cpp
   src/AtomicDirectory.cpp
+  src/Arguments.cpp
   src/CaseDirectory.cpp
   src/Dictionary.cpp
   src/DictionaryParser.cpp
   src/DictionaryWriter.cpp
   src/EditDistance.cpp
+  src/GuardedMain.cpp
   src/Lexer.cpp
   src/NumberText.cpp
   src/Range.cpp
+  src/Table.cpp
   src/TimeName.cpp
   src/TimeSelection.cpp)
 add_library(dem::caseio ALIAS dem_caseio)
