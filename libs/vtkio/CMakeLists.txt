@@ -1,7 +1,6 @@
 # dem::vtkio: the only target that links VTK (architecture.md). Its public headers include no
 # VTK header, and VTK is linked PRIVATE, so nothing that uses dem::vtkio sees VTK.
 add_library(dem_vtkio
-  src/AtomicWrite.cpp
   src/Collection.cpp
   src/ContactFile.cpp
   src/NumericArrays.cpp
@@ -9,11 +8,5 @@ add_library(dem_vtkio
   src/PolyDataFile.cpp)
 add_library(dem::vtkio ALIAS dem_vtkio)
 target_include_directories(dem_vtkio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dem_vtkio PUBLIC dem::core PRIVATE ${VTK_LIBRARIES})
-if(TARGET dem::caseio)
-  target_link_libraries(dem_vtkio PUBLIC dem::caseio)
-else()
-  # Until libs/caseio has its target: InputError.hpp is header-only.
-  target_include_directories(dem_vtkio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../caseio/include)
-endif()
+target_link_libraries(dem_vtkio PUBLIC dem::core dem::caseio PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS dem_vtkio MODULES ${VTK_LIBRARIES})

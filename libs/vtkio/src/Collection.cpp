@@ -1,7 +1,8 @@
 #include "dem/vtkio/Collection.hpp"
 
-#include "AtomicWrite.hpp"
 #include "NumberText.hpp"
+
+#include "dem/caseio/AtomicFile.hpp"
 
 #include <algorithm>
 #include <string_view>
@@ -41,7 +42,7 @@ void writeCollection(std::filesystem::path const& pvdFile,
                "\" group=\"\" part=\"0\" file=\"" + xmlAttribute(file) + "\"/>\n";
     }
     xml += "  </Collection>\n</VTKFile>\n";
-    detail::writeFileAtomically(pvdFile, xml);
+    caseio::writeFileAtomically(pvdFile, xml);
 }
 
 void updateCollections(std::filesystem::path const& caseRoot,

@@ -1,7 +1,8 @@
 #include "PolyDataFile.hpp"
 
-#include "AtomicWrite.hpp"
 #include "NumericArrays.hpp"
+
+#include "dem/caseio/AtomicFile.hpp"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -136,10 +137,10 @@ void writePolyData(std::filesystem::path const& file, vtkPolyData* poly, FrameIn
                                  (reason.empty() ? std::string() : "; VTK reports: " + reason));
     }
     if (format == WriteFormat::ascii) {
-        writeFileAtomically(file, withoutNormRangeKeys(writer->GetOutputString()));
+        caseio::writeFileAtomically(file, withoutNormRangeKeys(writer->GetOutputString()));
     } else {
         // VTK 9.1 writes no such keys in appended mode.
-        writeFileAtomically(file, writer->GetOutputString());
+        caseio::writeFileAtomically(file, writer->GetOutputString());
     }
 }
 

@@ -13,7 +13,8 @@ namespace dem::vtkio {
 /// Write a .pvd (`<VTKFile type="Collection">`) with one `<DataSet timestep=... file=...>` per
 /// entry (time value, file path relative to the .pvd such as "0.01/particles.vtp"), in the
 /// given order. Times are written in shortest round-trip form, so they read back exactly.
-/// The file is replaced atomically. Throws std::runtime_error if it cannot be written.
+/// The file is replaced atomically (caseio::writeFileAtomically). Throws std::runtime_error
+/// (std::system_error) naming the file if it cannot be written.
 void writeCollection(std::filesystem::path const& pvdFile,
                      std::vector<std::pair<double, std::string>> const& entries);
 

@@ -21,7 +21,8 @@ namespace dem::vtkio {
 
 /// Write the pairs of c, drawn between the centres of the grains of p that they name, replacing
 /// file atomically. Throws std::invalid_argument if a pair names a grain id that p does not have,
-/// std::runtime_error naming the file if it cannot be written.
+/// std::runtime_error (std::system_error from caseio::writeFileAtomically) naming the file if
+/// it cannot be written.
 void writeContacts(std::filesystem::path const& file, ContactArrays const& c,
                    ParticleArrays const& p, Box const& box, FrameInfo info, WriteFormat format);
 

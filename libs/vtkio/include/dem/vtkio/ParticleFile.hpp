@@ -16,7 +16,8 @@ namespace dem::vtkio {
 
 /// Write the grains of p (centre, id, radius, velocity, angularVelocity, fixed) and the frame
 /// info to file, replacing it atomically (a reader never sees a half-written file).
-/// Throws std::runtime_error naming the file if it cannot be written.
+/// Throws std::runtime_error (std::system_error from caseio::writeFileAtomically) naming the
+/// file if it cannot be written.
 void writeParticles(std::filesystem::path const& file, ParticleArrays const& p, FrameInfo info,
                     WriteFormat format);
 
