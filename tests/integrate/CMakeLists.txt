@@ -1,1 +1,4 @@
-dem_add_test(integrate BinaryCollisionTest dem::solver)
+# Two-grain and one-grain scenes integrated in time against analytic results (physics.md 4, 8).
+foreach(name BinaryCollisionTest ObliqueImpactTest InclineTest LiquidBridgeTest)
+  dem_add_test(integrate ${name} dem::solver)
+endforeach()
