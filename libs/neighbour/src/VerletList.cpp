@@ -5,6 +5,17 @@
 
 namespace dem::neighbour {
 
+namespace {
+/// The tangential spring is a vector seen from the pair's first grain (the row grain i): seen from
+/// the other grain it is the opposite, since v_t and f_t change sign with the order of the pair.
+/// The carry-over map keeps every state as seen from the lower id; this turns a state seen from
+/// idI (paired with idJ) into that form and back (the operation is its own inverse).
+contact::PairState fromLowerId(contact::PairState s, GrainId idI, GrainId idJ) {
+    if (idI > idJ) s.tangentialSpring = -s.tangentialSpring;
+    return s;
+}
+}  // namespace
+
 VerletList::VerletList(double reach, double skin) : reach_(reach), skin_(skin) {
     if (!(skin > 0.0)) throw std::invalid_argument("VerletList: the skin must be > 0");
     if (!(reach >= 0.0)) throw std::invalid_argument("VerletList: the reach must be >= 0");
@@ -17,7 +28,7 @@ void VerletList::seedHistory(ContactArrays const& contacts) {
         s.tangentialSpring = contacts.tangentialSpring.col(k);
         s.bridge = contacts.bridge[static_cast<std::size_t>(k)];
         s.contact = s.tangentialSpring.squaredNorm() > 0.0 ? 1 : 0;
-        seeded_[PairKey(ids[0], ids[1])] = s;
+        seeded_[PairKey(ids[0], ids[1])] = fromLowerId(s, ids[0], ids[1]);  // spring given as seen from ids[0]
     }
 }
 
@@ -26,7 +37,9 @@ void VerletList::build(ParticleArrays const& p, Box const& box) {
     for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
         for (auto k = offsets_[i]; k < offsets_[i + 1]; ++k) {
             auto const& s = states_[static_cast<std::size_t>(k)];
-            if (s.active()) seeded_[PairKey(builtIds_[i], builtIds_[static_cast<std::size_t>(neighbours_[static_cast<std::size_t>(k)])])] = s;
+            if (!s.active()) continue;
+            GrainId const idI = builtIds_[i], idJ = builtIds_[static_cast<std::size_t>(neighbours_[static_cast<std::size_t>(k)])];
+            seeded_[PairKey(idI, idJ)] = fromLowerId(s, idI, idJ);
         }
     }
 
@@ -70,8 +83,9 @@ void VerletList::build(ParticleArrays const& p, Box const& box) {
         for (Index i = 0; i < n; ++i) {
             for (auto k = offsets_[static_cast<std::size_t>(i)]; k < offsets_[static_cast<std::size_t>(i) + 1]; ++k) {
                 auto const j = neighbours_[static_cast<std::size_t>(k)];
-                auto const it = seeded_.find(PairKey(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]));
-                if (it != seeded_.end()) states_[static_cast<std::size_t>(k)] = it->second;
+                GrainId const idI = p.id[static_cast<std::size_t>(i)], idJ = p.id[static_cast<std::size_t>(j)];
+                auto const it = seeded_.find(PairKey(idI, idJ));
+                if (it != seeded_.end()) states_[static_cast<std::size_t>(k)] = fromLowerId(it->second, idI, idJ);
             }
         }
         seeded_.clear();

@@ -5,7 +5,8 @@
 /// bridge). Pairs of two fixed grains are never listed. It is rebuilt when the largest displacement
 /// since the last build exceeds half the skin. Each listed pair carries its contact::PairState; on a
 /// rebuild the state of every active pair is carried over by the pair's grain ids, so history
-/// survives rebuilds and reordering.
+/// survives rebuilds and reordering. A listed pair's tangential spring is seen from its row grain
+/// i; where the pair comes back the other way round (j before i) its spring changes sign.
 
 #include "dem/contact/PairState.hpp"
 #include "dem/core/Box.hpp"
@@ -48,7 +49,8 @@ public:
     /// True when some grain moved more than skin/2 since the last build (or none was made).
     bool needsRebuild(ParticleArrays const& p, Box const& box) const;
 
-    /// Restart: the pair states (springs, bridges) of contacts.vtp, used by the next build.
+    /// Restart: the pair states (springs, bridges) of contacts.vtp, used by the next build. Each
+    /// spring is seen from the pair's first grain ids[0], as activePairs writes it.
     void seedHistory(ContactArrays const& contacts);
 
     /// Row i: partners neighbours()[offsets()[i] .. offsets()[i+1]), states() alongside.

@@ -1,0 +1,7 @@
+# The neighbour list against a brute-force oracle, its pair state, and the pair loop's invariance
+# under reordering (architecture.md "Cabana / HOOMD tests").
+foreach(name VerletListTest ReorderInvarianceTest)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+    dem_add_test(neighbour ${name} dem::solver)
+  endif()
+endforeach()
