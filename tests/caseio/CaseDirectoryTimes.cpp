@@ -1,4 +1,6 @@
 // A case directory: its dictionaries, its time folders listed and selected, postProcessing/.
+// Unless a comment says otherwise, each expected value is the one written in the test's own
+// input (dictionary text, folder names, arguments) a few lines above it.
 
 #include "dem/caseio/CaseDirectory.hpp"
 #include "dem/caseio/InputError.hpp"

@@ -1,5 +1,7 @@
 // The command line of the five applications (case-format.md, "Command line") and guardedMain's
 // exit statuses.
+// Unless a comment says otherwise, each expected value is the one written in the test's own
+// input (dictionary text, folder names, arguments) a few lines above it.
 
 #include "dem/caseio/Arguments.hpp"
 #include "dem/caseio/GuardedMain.hpp"

@@ -65,6 +65,8 @@ std::vector<Malformed> const malformedDictionaries = {
      "test:1: unexpected ';' where a keyword was expected"},
     {"ListWhereKeywordExpected", "test", "a 1;\n(1 2 3);\n", {},
      "test:2: expected a keyword, found '('"},
+    {"QuotedStringAsKeyword", "test", "\"two\nlines\" 1;\n", {},
+     "test:1: expected a keyword, found the quoted string \"two\\nlines\""},  // kept on one line
     {"BraceInsideValue", "test", "a 1 {\n", {}, "test:1: unexpected '{' in the value of 'a'"},
     {"IncludeDirective", "test", "#include \"common\"\n", {},
      "test:1: directive '#include' is not supported"},

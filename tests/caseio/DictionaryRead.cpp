@@ -1,5 +1,7 @@
 // Reading valid dictionaries: every construct of the syntax (case-format.md, "Dictionaries"),
 // every typed lookup, defaults, ranges, and the unknown-keyword warning.
+// Unless a comment says otherwise, each expected value is the one written in the test's own
+// input (dictionary text, folder names, arguments) a few lines above it.
 
 #include "dem/caseio/Dictionary.hpp"
 
@@ -90,6 +92,16 @@ TEST(DictionaryRead, WordsChoicesAndQuotedStrings)
     EXPECT_EQ(d.word("title"), "wet flow; 25 degrees {run 1}");
     EXPECT_EQ(d.word("escaped"), "say \"hi\" \\ done");
     EXPECT_EQ(d.word("path"), "constant/packing/particles.vtp");
+}
+
+TEST(DictionaryRead, MultiLineStringsAndLists)
+{
+    Dictionary const d = Dictionary::parse(
+        "notes \"first line\nsecond line\" done;\n"
+        "after 1;\n",
+        "test");
+    EXPECT_EQ(d.valueText("notes"), "\"first line\nsecond line\" done");
+    EXPECT_EQ(d.lineOf("after"), 3);  // the string spans lines 1 and 2
 }
 
 TEST(DictionaryRead, VectorsAndLists)

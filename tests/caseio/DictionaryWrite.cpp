@@ -1,4 +1,6 @@
 // Writing dictionaries: the FoamFile header, and read(write(d)) reproducing every value exactly.
+// Unless a comment says otherwise, each expected value is the one written in the test's own
+// input (dictionary text, folder names, arguments) a few lines above it.
 
 #include "dem/caseio/Dictionary.hpp"
 

@@ -1,4 +1,6 @@
 // Plain-text tables of the post-processing outputs (case-format.md, "Post-processing outputs").
+// Unless a comment says otherwise, each expected value is the one written in the test's own
+// input (dictionary text, folder names, arguments) a few lines above it.
 
 #include "dem/caseio/InputError.hpp"
 #include "dem/caseio/Table.hpp"

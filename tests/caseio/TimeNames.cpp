@@ -1,5 +1,7 @@
 // Time folder names (OpenFOAM's "general" format, case-format.md "Time folders") and the
 // -time / -latestTime selection (case-format.md "Command line").
+// Unless a comment says otherwise, each expected value is the one written in the test's own
+// input (dictionary text, folder names, arguments) a few lines above it.
 
 #include "dem/caseio/InputError.hpp"
 #include "dem/caseio/TimeName.hpp"

@@ -117,7 +117,7 @@ std::string Dictionary::label(std::string_view key) const
 
 void Dictionary::fail(Entry const& entry, std::string const& message) const
 {
-    throw InputError(location(entry) + ": " + message);
+    throw InputError(detail::oneLine(location(entry) + ": " + message));
 }
 
 std::string Dictionary::spell(Token const& token)

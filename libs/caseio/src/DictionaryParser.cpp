@@ -44,7 +44,7 @@ private:
 
     [[noreturn]] void fail(int line, std::string const& message) const
     {
-        throw InputError(name_ + ":" + std::to_string(line) + ": " + message);
+        throw InputError(oneLine(name_ + ":" + std::to_string(line) + ": " + message));
     }
 
     /// Entries until the '}' that closes `openBrace` (or the end of the file at the top level).
@@ -202,7 +202,7 @@ private:
                 }
                 break;
             }
-            lastLine = take().line;
+            lastLine = take().endLine;
         }
     }
 

@@ -98,7 +98,7 @@ public:
         while (true) {
             skipWhitespaceAndComments();
             if (position_ >= text_.size()) {
-                tokens.push_back({LexToken::Kind::end, "", line_});
+                tokens.push_back({LexToken::Kind::end, "", line_, line_});
                 return tokens;
             }
             tokens.push_back(next());
@@ -173,7 +173,7 @@ private:
 
     LexToken punctuation(LexToken::Kind kind)
     {
-        LexToken token{kind, std::string(1, text_[position_]), line_};
+        LexToken token{kind, std::string(1, text_[position_]), line_, line_};
         ++position_;
         return token;
     }
@@ -187,7 +187,7 @@ private:
             char const c = text_[position_];
             if (c == '"') {
                 ++position_;
-                return {LexToken::Kind::string, content, startLine};
+                return {LexToken::Kind::string, content, startLine, line_};
             }
             if (c == '\\' && position_ + 1 < text_.size() &&
                 (text_[position_ + 1] == '"' || text_[position_ + 1] == '\\')) {
@@ -212,7 +212,8 @@ private:
                !startsWith("//") && !startsWith("/*")) {
             ++position_;
         }
-        return {LexToken::Kind::word, std::string(text_.substr(start, position_ - start)), line_};
+        return {LexToken::Kind::word, std::string(text_.substr(start, position_ - start)), line_,
+                line_};
     }
 
     std::string_view text_;
@@ -222,6 +223,22 @@ private:
 };
 
 }  // namespace
+
+std::string oneLine(std::string message)
+{
+    std::string out;
+    out.reserve(message.size());
+    for (char c : message) {
+        if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
 
 bool isValidUtf8(std::string_view text)
 {

@@ -22,13 +22,18 @@ struct LexToken {
     };
     Kind kind = Kind::end;
     std::string text;
-    int line = 0;  ///< 1-based line on which the token starts
+    int line = 0;     ///< 1-based line on which the token starts
+    int endLine = 0;  ///< the line on which it ends (later than `line` for a multi-line string)
 };
 
 /// The tokens of `text`, ending with one `end` token. Throws InputError, prefixed with
 /// `displayName` and the line, for a control character or invalid UTF-8 (a binary file), an
 /// unterminated comment or an unterminated string.
 std::vector<LexToken> tokenize(std::string_view text, std::string const& displayName);
+
+/// `message` with its line breaks written as \n, so that it stays on one line (a quoted string
+/// in a message may span lines).
+std::string oneLine(std::string message);
 
 /// True if `text` is well-formed UTF-8 (ASCII included).
 bool isValidUtf8(std::string_view text);
