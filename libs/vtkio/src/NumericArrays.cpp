@@ -144,6 +144,16 @@ FrameFields readFrameFields(std::filesystem::path const& file, vtkFieldData* fie
         if (s.firstBad) fail(file, "field data 'step' is " + s.badText + " (must be an integer)");
         fields.step = s.values.front();
     }
+    if (vtkDataArray* origin = singleValueArray(file, fieldData, "originTime", "Float64")) {
+        double const t = toDoubles(origin).front();
+        if (!std::isfinite(t)) fail(file, "field data 'originTime' is " + shortestText(t));
+        fields.originTime = t;
+    }
+    if (vtkDataArray* origin = singleValueArray(file, fieldData, "originStep", "Int64")) {
+        IntegerValues const s = toIntegers(origin);
+        if (s.firstBad) fail(file, "field data 'originStep' is " + s.badText + " (must be an integer)");
+        fields.originStep = s.values.front();
+    }
     return fields;
 }
 

@@ -77,6 +77,8 @@ IntegerValues toIntegers(vtkDataArray* array);
 struct FrameFields {
     std::optional<double> time;
     std::optional<std::int64_t> step;
+    std::optional<double> originTime;
+    std::optional<std::int64_t> originStep;
 };
 FrameFields readFrameFields(std::filesystem::path const& file, vtkFieldData* fieldData);
 

@@ -65,6 +65,8 @@ void writeParticles(std::filesystem::path const& file, ParticleArrays const& p, 
     data->AddArray(detail::vectorArray("velocity", p.velocity));
     data->AddArray(detail::vectorArray("angularVelocity", p.angularVelocity));
     data->AddArray(fixed);
+    data->AddArray(detail::vectorArray("force", p.force));
+    data->AddArray(detail::vectorArray("torque", p.torque));
 
     detail::writePolyData(file, poly, info, format);
 }
@@ -138,11 +140,36 @@ ParticleFrame readParticles(std::filesystem::path const& file) {
         }
     }
 
+    // The restart extras: forces and torques of the last step, both or neither.
+    bool const hasForce = data->GetArray("force") != nullptr;
+    bool const hasTorque = data->GetArray("torque") != nullptr;
+    if (hasForce != hasTorque) {
+        fail(file, std::string("point array '") + (hasForce ? "torque" : "force") +
+                       "' is missing (a restart needs both force and torque)");
+    }
+    if (hasForce) {
+        std::vector<double> const force =
+            detail::toDoubles(detail::requireArray(file, data, "point", "force", "Float64", 3, n));
+        std::copy(force.begin(), force.end(), p.force.data());
+        std::vector<double> const torque =
+            detail::toDoubles(detail::requireArray(file, data, "point", "torque", "Float64", 3, n));
+        std::copy(torque.begin(), torque.end(), p.torque.data());
+        for (vtkIdType i = 0; i < n; ++i) {
+            if (!p.force.col(i).allFinite() || !p.torque.col(i).allFinite()) {
+                fail(file, "force or torque of " + grain(i) + " is not finite");
+            }
+        }
+        frame.hasForces = true;
+    }
+
     detail::FrameFields const fields = detail::readFrameFields(file, poly->GetFieldData());
     frame.hasTime = fields.time.has_value();
     frame.hasStep = fields.step.has_value();
+    frame.hasOrigin = fields.originTime.has_value() && fields.originStep.has_value();
     frame.info.time = fields.time.value_or(0.0);
     frame.info.step = fields.step.value_or(0);
+    frame.info.originTime = fields.originTime.value_or(frame.info.time);
+    frame.info.originStep = fields.originStep.value_or(frame.info.step);
     return frame;
 }
 

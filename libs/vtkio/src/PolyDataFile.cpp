@@ -109,9 +109,17 @@ void writePolyData(std::filesystem::path const& file, vtkPolyData* poly, FrameIn
     vtkNew<vtkTypeInt64Array> step;
     step->SetName("step");
     step->InsertNextValue(info.step);
+    vtkNew<vtkDoubleArray> originTime;
+    originTime->SetName("originTime");
+    originTime->InsertNextValue(info.originTime);
+    vtkNew<vtkTypeInt64Array> originStep;
+    originStep->SetName("originStep");
+    originStep->InsertNextValue(info.originStep);
     vtkNew<vtkFieldData> fieldData;
     fieldData->AddArray(time);
     fieldData->AddArray(step);
+    fieldData->AddArray(originTime);
+    fieldData->AddArray(originStep);
     poly->SetFieldData(fieldData);
 
     VtkDiagnostics diagnostics;

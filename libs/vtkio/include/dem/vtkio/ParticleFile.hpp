@@ -14,8 +14,9 @@
 
 namespace dem::vtkio {
 
-/// Write the grains of p (centre, id, radius, velocity, angularVelocity, fixed) and the frame
-/// info to file, replacing it atomically (a reader never sees a half-written file).
+/// Write the grains of p (centre, id, radius, velocity, angularVelocity, fixed; and, beyond the
+/// contract, `force` and `torque` Float64 x3, the forces of the last step that a bit-exact
+/// restart needs) and the frame info to file, replacing it atomically (a reader never sees a half-written file).
 /// Throws std::runtime_error (std::system_error from caseio::writeFileAtomically) naming the
 /// file if it cannot be written.
 void writeParticles(std::filesystem::path const& file, ParticleArrays const& p, FrameInfo info,
@@ -27,6 +28,8 @@ struct ParticleFrame {
     FrameInfo info;            ///< zero where the file lacks `time` / `step`
     bool hasTime = false;      ///< the file has field data `time`
     bool hasStep = false;      ///< the file has field data `step`
+    bool hasOrigin = false;    ///< the file has field data `originTime` and `originStep`
+    bool hasForces = false;    ///< the file has point arrays `force` and `torque` (a restart)
 };
 
 /// Read a particles.vtp written by writeParticles or by hand with any VTK tool. Any numeric

@@ -1,0 +1,74 @@
+#pragma once
+/// \file CaseSettings.hpp
+/// The case's dictionaries as typed settings (case-format.md). Each reader checks its values
+/// (file:line, what was expected) and warns about keywords it does not know.
+
+#include "dem/caseio/CaseDirectory.hpp"
+#include "dem/caseio/Dictionary.hpp"
+#include "dem/core/Box.hpp"
+#include "dem/integrate/VelocityVerlet.hpp"
+
+#include <iosfwd>
+#include <string>
+
+namespace dem::app {
+
+/// constant/granularProperties: the symbols of the paper's Table 1.
+struct GranularProperties {
+    double density = 2600.0;          ///< rho [kg/m^3]
+    double normalStiffness = 1e6;     ///< kn [N/m]
+    double tangentialStiffness = 8e5; ///< kt [N/m]
+    double normalDamping = 0.5;       ///< gammaN [N s/m]
+    double tangentialDamping = 0.5;   ///< gammaT [N s/m]
+    double friction = 0.4;            ///< mu
+};
+
+/// constant/capillaryProperties (paper eqs. 3-6; defaults of physics.md "Decisions").
+struct CapillaryProperties {
+    std::string model = "none";  ///< none | richefeu
+    double kappa = 0.0;          ///< [N/m]: sigma_c <d>, or 2 pi gamma_s cos(theta)
+    double contactAngle = 0.0;   ///< theta [rad]
+    double bridgeVolume = 0.0;   ///< V_b [m^3]
+    double viscosity = 0.0;      ///< eta [Pa s]
+    double roughness = 0.0;      ///< delta_0 [m]
+    double lambdaFactor = 0.9;   ///< c of eq. 5
+    double ruptureDistance() const;  ///< d_rupt = (1 + theta/2) V_b^(1/3) [m]
+    bool wet() const { return model != "none"; }
+};
+
+/// constant/gravity.
+struct GravitySettings {
+    double magnitude = 9.81;   ///< g [m/s^2]
+    double inclination = 0.0;  ///< alpha [degrees]
+};
+
+/// system/controlDict.
+struct ControlSettings {
+    std::string startFrom = "latestTime";  ///< latestTime | startTime
+    double startTime = 0.0;
+    double endTime = 0.0;
+    double deltaT = 0.0;
+    std::string writeControl = "runTime";  ///< runTime | timeStep
+    double writeInterval = 0.0;
+    bool binary = true;                    ///< writeFormat binary | ascii
+    bool writeContacts = true;
+    int timePrecision = 6;
+    // Extensions (documented in the README):
+    integrate::DampingVelocity dampingVelocity = integrate::DampingVelocity::predicted;
+    double skinFactor = 0.1;               ///< Verlet skin as a fraction of d_min
+    double energyInterval = 0.0;           ///< s between energy.dat rows (0: writeInterval / 10)
+    double progressInterval = 5.0;         ///< wall seconds between progress lines
+    double maxOverlap = 0.05;              ///< failure: overlap / smaller radius
+    double maxStepTravel = 0.02;           ///< failure: |v| dt / smallest radius
+};
+
+GranularProperties readGranularProperties(caseio::CaseDirectory const& run, std::ostream& log);
+/// meanDiameter: the sample's number-mean diameter <d>, for the defaults of kappa, V_b, delta_0.
+CapillaryProperties readCapillaryProperties(caseio::CaseDirectory const& run, double meanDiameter, std::ostream& log);
+GravitySettings readGravity(caseio::CaseDirectory const& run, std::ostream& log);
+ControlSettings readControl(caseio::CaseDirectory const& run, std::ostream& log);
+/// constant/domain: `period (Lx Ly);` (0 = open).
+Box readDomain(caseio::CaseDirectory const& run, std::ostream& log);
+void writeDomain(caseio::CaseDirectory const& run, Box const& box);
+
+}  // namespace dem::app

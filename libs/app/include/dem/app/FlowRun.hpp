@@ -1,0 +1,19 @@
+#pragma once
+/// \file FlowRun.hpp
+/// wetFlowSolver's work: read the case, start from the latest (or the start) time folder, run to
+/// endTime writing time folders, energy.dat and a progress line. The main only parses arguments.
+
+#include "dem/caseio/CaseDirectory.hpp"
+
+#include <iosfwd>
+
+namespace dem::app {
+
+struct FlowRunOptions {
+    bool quiet = false;  ///< no progress lines (tests)
+};
+
+/// Exit status: 0 done, 3 numerical failure (message on err). InputError propagates.
+int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, FlowRunOptions const& options = {});
+
+}  // namespace dem::app

@@ -1,0 +1,45 @@
+#pragma once
+/// \file SceneIO.hpp
+/// A time folder into a solver::Scene, and a solver::Frame into a new time folder, whole or not at
+/// all (written under a temporary name, then renamed), with the .pvd collections kept current.
+
+#include "dem/app/CaseSettings.hpp"
+#include "dem/caseio/CaseDirectory.hpp"
+#include "dem/solver/Scene.hpp"
+#include "dem/solver/TimeLoop.hpp"
+
+#include <iosfwd>
+#include <string>
+
+namespace dem::app {
+
+/// Read <folder>/particles.vtp and, where present, <folder>/contacts.vtp (the restart history).
+/// Checks that every pair names two grains of the particles file. Masses are not set.
+solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::ostream& log);
+
+/// Number-mean diameter of the mobile grains (all grains when none is mobile) [m].
+double meanDiameter(ParticleArrays const& p);
+
+/// Writes each frame as a time folder of the case.
+class TimeFolderWriter {
+public:
+    TimeFolderWriter(caseio::CaseDirectory const& run, ControlSettings const& control);
+
+    void operator()(solver::Frame const& frame);
+
+    /// Name of the last time folder written (empty before the first).
+    std::string const& lastWritten() const { return lastWritten_; }
+
+    /// A name for time t that no other time folder has (more digits where needed, as OpenFOAM does).
+    std::string uniqueName(double t) const;
+
+private:
+    caseio::CaseDirectory const& run_;
+    ControlSettings control_;
+    std::string lastWritten_;
+};
+
+/// Rewrite particles.pvd and contacts.pvd from the case's time folders.
+void updateCollections(caseio::CaseDirectory const& run);
+
+}  // namespace dem::app

@@ -1,0 +1,123 @@
+#include "dem/app/CaseSettings.hpp"
+
+#include "dem/caseio/InputError.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <ostream>
+
+namespace dem::app {
+
+using caseio::Dictionary;
+using caseio::InputError;
+using caseio::Range;
+
+double CapillaryProperties::ruptureDistance() const {
+    return (1.0 + 0.5 * contactAngle) * std::cbrt(bridgeVolume);
+}
+
+GranularProperties readGranularProperties(caseio::CaseDirectory const& run, std::ostream& log) {
+    Dictionary const d = run.constantDict("granularProperties");
+    GranularProperties g;
+    g.density = d.scalar("rho", Range::positive());
+    g.normalStiffness = d.scalar("kn", Range::positive());
+    g.tangentialStiffness = d.scalar("kt", Range::nonNegative());
+    g.normalDamping = d.scalar("gammaN", Range::nonNegative());
+    g.tangentialDamping = d.scalar("gammaT", Range::nonNegative());
+    g.friction = d.scalar("mu", Range::nonNegative());
+    if (g.tangentialStiffness == 0.0 && g.friction > 0.0 && g.tangentialDamping == 0.0) {
+        throw d.errorAt("kt", "'kt' and 'gammaT' are both 0 with mu > 0: the tangential force would vanish; set mu 0 for frictionless grains");
+    }
+    d.warnUnknown(log);
+    return g;
+}
+
+CapillaryProperties readCapillaryProperties(caseio::CaseDirectory const& run, double meanDiameter, std::ostream& log) {
+    Dictionary const d = run.constantDict("capillaryProperties");
+    CapillaryProperties c;
+    c.model = d.choice("model", {"none", "richefeu"});
+    if (!c.wet()) {
+        d.warnUnknown(log, {"cohesionStress", "surfaceTension", "contactAngle", "bridgeVolume", "viscosity", "roughness",
+                            "lambdaFactor"});
+        return c;
+    }
+    c.contactAngle = d.scalarOr("contactAngle", 0.0, Range::closedOpen(0.0, 90.0)) * std::numbers::pi / 180.0;
+    bool const byStress = d.found("cohesionStress");
+    bool const byTension = d.found("surfaceTension");
+    if (byStress && byTension) {
+        throw d.errorAt("surfaceTension", "give either 'cohesionStress' or 'surfaceTension', not both");
+    }
+    if (byStress) {
+        c.kappa = d.scalar("cohesionStress", Range::nonNegative()) * meanDiameter;  // kappa = sigma_c <d>
+    } else if (byTension) {
+        c.kappa = 2.0 * std::numbers::pi * d.scalar("surfaceTension", Range::nonNegative()) * std::cos(c.contactAngle);
+    } else {
+        throw InputError(d.name() + ": missing keyword 'cohesionStress' (Pa; kappa = sigma_c <d>) or 'surfaceTension' (N/m; kappa = 2 pi gamma_s cos theta)");
+    }
+    double const fallbackVolume = std::pow(0.1 * meanDiameter, 3);
+    c.bridgeVolume = d.scalarOr("bridgeVolume", fallbackVolume, Range::positive());
+    c.viscosity = d.scalarOr("viscosity", 0.0, Range::nonNegative());
+    c.roughness = d.scalarOr("roughness", 1e-3 * meanDiameter, Range::positive());
+    c.lambdaFactor = d.scalarOr("lambdaFactor", 0.9, Range::positive());
+    d.warnUnknown(log);
+    return c;
+}
+
+GravitySettings readGravity(caseio::CaseDirectory const& run, std::ostream& log) {
+    Dictionary const d = run.constantDict("gravity");
+    GravitySettings g;
+    g.magnitude = d.scalar("g", Range::nonNegative());
+    g.inclination = d.scalarOr("inclination", 0.0, Range::closedOpen(0.0, 90.0));
+    d.warnUnknown(log);
+    return g;
+}
+
+ControlSettings readControl(caseio::CaseDirectory const& run, std::ostream& log) {
+    Dictionary const d = run.systemDict("controlDict");
+    ControlSettings c;
+    c.startFrom = d.choiceOr("startFrom", "latestTime", {"latestTime", "startTime"});
+    c.startTime = d.scalarOr("startTime", 0.0, Range::nonNegative());
+    c.endTime = d.scalar("endTime", Range::nonNegative());
+    c.deltaT = d.scalar("deltaT", Range::positive());
+    c.writeControl = d.choiceOr("writeControl", "runTime", {"runTime", "timeStep"});
+    c.writeInterval = d.scalar("writeInterval", Range::positive());
+    if (c.writeControl == "timeStep" && c.writeInterval != std::floor(c.writeInterval)) {
+        throw d.errorAt("writeInterval", "'writeInterval' must be a whole number of steps with writeControl timeStep");
+    }
+    c.binary = d.choiceOr("writeFormat", "binary", {"binary", "ascii"}) == "binary";
+    c.writeContacts = d.booleanOr("writeContacts", true);
+    c.timePrecision = static_cast<int>(d.integerOr("timePrecision", 6, Range::closed(1, 17)));
+    c.dampingVelocity = d.choiceOr("dampingVelocity", "predicted", {"predicted", "lagged"}) == "lagged"
+                            ? integrate::DampingVelocity::lagged
+                            : integrate::DampingVelocity::predicted;
+    c.skinFactor = d.scalarOr("skin", 0.1, Range::positive());
+    c.energyInterval = d.scalarOr("energyInterval", 0.0, Range::nonNegative());
+    c.progressInterval = d.scalarOr("progressInterval", 5.0, Range::nonNegative());
+    c.maxOverlap = d.scalarOr("maxOverlap", 0.05, Range::positive());
+    c.maxStepTravel = d.scalarOr("maxStepTravel", 0.02, Range::positive());
+    d.warnUnknown(log, {"application"});
+    return c;
+}
+
+Box readDomain(caseio::CaseDirectory const& run, std::ostream& log) {
+    Dictionary const d = run.constantDict("domain");
+    auto const period = d.scalarList("period");
+    if (period.size() != 2) {
+        throw d.errorAt("period", "'period' needs 2 lengths (x y), found " + std::to_string(period.size()));
+    }
+    for (double const l : period) {
+        if (!(l >= 0.0) || !std::isfinite(l)) {
+            throw d.errorAt("period", "'period' lengths must be >= 0 (0 = open), found " + d.valueText("period"));
+        }
+    }
+    d.warnUnknown(log);
+    return Box{period[0], period[1]};
+}
+
+void writeDomain(caseio::CaseDirectory const& run, Box const& box) {
+    Dictionary d("constant/domain");
+    d.set("period", std::vector<double>{box.periodX, box.periodY});
+    d.write(run.constantDir() / "domain", "domain", "constant");
+}
+
+}  // namespace dem::app

@@ -1,0 +1,221 @@
+#include "dem/app/FlowRun.hpp"
+
+#include "dem/app/CaseSettings.hpp"
+#include "dem/app/ContactLawSelection.hpp"
+#include "dem/app/SceneIO.hpp"
+#include "dem/app/StabilityReport.hpp"
+#include "dem/caseio/AtomicFile.hpp"
+#include "dem/caseio/InputError.hpp"
+#include "dem/caseio/Table.hpp"
+#include "dem/solver/TimeLoop.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <type_traits>
+
+namespace dem::app {
+
+namespace fs = std::filesystem;
+using caseio::InputError;
+
+namespace {
+
+std::string listTimes(std::vector<caseio::TimeFolder> const& times) {
+    std::string s;
+    for (auto const& t : times) s += (s.empty() ? "" : ", ") + t.name;
+    return s.empty() ? "none" : s;
+}
+
+std::string duration(double seconds) {
+    char buffer[64];
+    if (!std::isfinite(seconds)) return "?";
+    auto const s = static_cast<long long>(seconds + 0.5);
+    if (s >= 3600) std::snprintf(buffer, sizeof buffer, "%lldh%02lldm", s / 3600, (s % 3600) / 60);
+    else if (s >= 60) std::snprintf(buffer, sizeof buffer, "%lldm%02llds", s / 60, s % 60);
+    else std::snprintf(buffer, sizeof buffer, "%llds", s);
+    return buffer;
+}
+
+/// postProcessing/energy/energy.dat, kept consistent with the time folders: on a restart the rows
+/// after the start time (from a run that went further) are dropped before new ones are appended.
+class EnergyFile {
+public:
+    EnergyFile(fs::path const& file, double startTime)
+        : table_(file, {"time", "kineticEnergy", "normalizedKE", "contacts", "bridges", "rotationalEnergy"}) {
+        table_.discardRowsAfter(startTime);
+        std::ifstream in(file);
+        std::string line;
+        while (std::getline(in, line)) {
+            if (!line.empty() && line[0] != '#') empty_ = false;
+        }
+    }
+    bool empty() const { return empty_; }
+    void append(solver::EnergySample const& e) {
+        table_.append({e.time, e.kineticEnergy, e.normalizedKE, static_cast<double>(e.contacts),
+                       static_cast<double>(e.bridges), e.rotationalEnergy});
+    }
+
+private:
+    caseio::TableAppender table_;
+    bool empty_ = true;
+};
+
+Index stepsFor(double interval, double dt, std::string const& what, std::ostream& log) {
+    auto const steps = std::max<long long>(1, std::llround(interval / dt));
+    if (std::abs(static_cast<double>(steps) * dt - interval) > 1e-6 * interval) {
+        log << "Warning: " << what << " " << interval << " s is not a whole number of time steps; using " << steps
+            << " steps (" << static_cast<double>(steps) * dt << " s)\n";
+    }
+    return steps;
+}
+
+}  // namespace
+
+int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, FlowRunOptions const& options) {
+    run.removeStaleTemporaries();
+    ControlSettings const control = readControl(run, log);
+    GranularProperties const granular = readGranularProperties(run, log);
+    GravitySettings const gravity = readGravity(run, log);
+    Box const box = readDomain(run, log);
+
+    auto const times = run.times();
+    if (times.empty()) {
+        throw InputError(run.root().string() +
+                         ": no time folder to start from (expected 0/particles.vtp, written by baseGlue or by hand)");
+    }
+    caseio::TimeFolder start = times.back();
+    if (control.startFrom == "startTime") {
+        bool found = false;
+        for (auto const& t : times) {
+            if (std::abs(t.value - control.startTime) <= 1e-9 * std::max(1.0, std::abs(control.startTime))) {
+                start = t;
+                found = true;
+            }
+        }
+        if (!found) {
+            std::ostringstream s;
+            s << "system/controlDict: startTime " << control.startTime << " has no time folder; available: " << listTimes(times);
+            throw InputError(s.str());
+        }
+    }
+    log << "Starting from time folder " << start.name << "\n";
+
+    solver::Scene scene = readScene(start, box, log);
+    auto& p = scene.particles;
+    p.setDensity(granular.density);
+    scene.gravity = boundary::Gravity::inclined(gravity.magnitude, gravity.inclination);
+    double const dMean = meanDiameter(p);
+    CapillaryProperties const capillary = readCapillaryProperties(run, dMean, log);
+    double const dt = control.deltaT;
+
+    // Minimum image needs every interaction shorter than half a period.
+    double const reach = capillary.wet() ? capillary.ruptureDistance() : 0.0;
+    double const range = 2.0 * p.radius.maxCoeff() + reach;
+    for (auto [period, axis] : {std::pair{box.periodX, "x"}, std::pair{box.periodY, "y"}}) {
+        if (period > 0.0 && period <= 2.0 * range) {
+            std::ostringstream s;
+            s << "constant/domain: the period in " << axis << " (" << period
+              << " m) must exceed twice the largest interaction range 2 R_max + d_rupt = " << range
+              << " m (nearest-image periodicity)";
+            throw InputError(s.str());
+        }
+    }
+
+    // The clock: keep the origin of the uninterrupted run unless dt was changed since.
+    double const fileTime = start.value;
+    if (std::abs(scene.timeAt(scene.step, dt) - fileTime) > 1e-9 * std::max(1.0, std::abs(fileTime)) + 0.5 * dt) {
+        scene.originTime = fileTime;
+        scene.originStep = scene.step;
+    }
+    double const t0 = scene.timeAt(scene.step, dt);
+    if (control.endTime < t0 - 0.5 * dt) {
+        std::ostringstream s;
+        s << "system/controlDict: endTime " << control.endTime << " is before the start time " << start.name;
+        throw InputError(s.str());
+    }
+
+    solver::RunControl rc;
+    rc.deltaT = dt;
+    rc.endStep = scene.step + std::llround((control.endTime - t0) / dt);
+    rc.writeEvery = control.writeControl == "timeStep" ? static_cast<Index>(control.writeInterval)
+                                                       : stepsFor(control.writeInterval, dt, "writeInterval", log);
+    rc.energyEvery = control.energyInterval > 0.0 ? stepsFor(control.energyInterval, dt, "energyInterval", log)
+                                                  : std::max<Index>(1, rc.writeEvery / 10);
+    rc.progressSeconds = options.quiet ? 1e300 : control.progressInterval;
+    rc.dampingVelocity = control.dampingVelocity;
+    rc.skin = control.skinFactor * 2.0 * p.radius.minCoeff();
+    rc.maxOverlapRatio = control.maxOverlap;
+    rc.maxStepTravel = control.maxStepTravel;
+
+    Index const mobile = p.mobileCount();
+    log << "Grains: " << p.size() << " (" << mobile << " mobile, " << p.size() - mobile << " fixed), <d> = " << dMean
+        << " m, period (" << box.periodX << " " << box.periodY << ") m, gravity " << gravity.magnitude << " m/s^2 at "
+        << gravity.inclination << " deg\n";
+    if (capillary.wet()) {
+        log << "Liquid bridges (richefeu): kappa = " << capillary.kappa << " N/m, V_b = " << capillary.bridgeVolume
+            << " m^3, d_rupt = " << capillary.ruptureDistance() << " m, eta = " << capillary.viscosity
+            << " Pa s, delta_0 = " << capillary.roughness << " m"
+            << (capillary.viscosity == 0.0 ? " (viscous force off)" : "") << "\n";
+    } else {
+        log << "Dry contacts (model none): the kernel has no capillary code\n";
+    }
+    log << "Damping velocity: "
+        << (control.dampingVelocity == integrate::DampingVelocity::predicted ? "predicted (v_{n+1/2} + dt/2 F_n/m)"
+                                                                             : "lagged (v_{n+1/2})")
+        << "; Verlet skin " << rc.skin << " m\n";
+    reportStability(p, granular, capillary, dt, log);
+    log << "Running from t = " << t0 << " s (step " << scene.step << ") to endTime " << control.endTime << " s: "
+        << rc.endStep - scene.step << " steps, a time folder every " << rc.writeEvery << " steps\n"
+        << std::flush;
+
+    EnergyFile energy(run.root() / "postProcessing" / "energy" / "energy.dat", t0);
+    TimeFolderWriter writer(run, control);
+    solver::Observers observers;
+    observers.write = [&](solver::Frame const& f) {
+        writer(f);
+        log << "Wrote time folder " << writer.lastWritten() << "\n" << std::flush;
+    };
+    observers.energy = [&](solver::EnergySample const& e) { energy.append(e); };
+    observers.progress = [&](solver::Progress const& pr) {
+        char line[512];
+        std::snprintf(line, sizeof line,
+                      "t = %.6g s  step %lld/%lld  KE* %.4g  contacts %zu  bridges %zu  h_max/d_min %.3g  wall %s  %.3g"
+                      " particle-steps/s  left %s\n",
+                      pr.time, static_cast<long long>(pr.step), static_cast<long long>(pr.endStep), pr.normalizedKE,
+                      pr.contacts, pr.bridges, pr.overlapOverMinDiameter, duration(pr.wallSeconds).c_str(),
+                      pr.particleStepsPerSecond, duration(pr.secondsLeft).c_str());
+        log << line << std::flush;
+    };
+
+    try {
+        withContactLaw(granular, capillary, [&](auto const& law) {
+            using Law = std::decay_t<decltype(law)>;
+            solver::TimeLoop<Law> loop(law, rc, scene);
+            loop.run(observers, energy.empty());
+            auto const& phases = loop.phaseTimes();
+            double total = 0.0;
+            for (double s : phases.seconds) total += s;
+            log << "Phase times:";
+            for (std::size_t k = 0; k < phases.seconds.size(); ++k) {
+                char cell[96];
+                std::snprintf(cell, sizeof cell, " %s %.3g s (%.0f%%)", solver::PhaseTimes::names[k], phases.seconds[k],
+                              total > 0 ? 100.0 * phases.seconds[k] / total : 0.0);
+                log << cell;
+            }
+            log << "; neighbour list built " << loop.neighbours().buildCount() << " times\n";
+        });
+    } catch (solver::NumericalFailure const& failure) {
+        err << "wetFlowSolver: " << failure.what() << ". The last good time folder is "
+            << (writer.lastWritten().empty() ? start.name : writer.lastWritten()) << "; no partial time folder was left.\n";
+        return 3;
+    }
+    log << "End: reached t = " << control.endTime << " s; last time folder " << writer.lastWritten() << "\n";
+    return 0;
+}
+
+}  // namespace dem::app

@@ -1,0 +1,124 @@
+#include "dem/app/SceneIO.hpp"
+
+#include "dem/caseio/InputError.hpp"
+#include "dem/caseio/TimeName.hpp"
+#include "dem/vtkio/Collection.hpp"
+#include "dem/vtkio/ContactFile.hpp"
+#include "dem/vtkio/ParticleFile.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <ostream>
+
+namespace dem::app {
+
+namespace fs = std::filesystem;
+
+double meanDiameter(ParticleArrays const& p) {
+    double sum = 0.0;
+    Index count = 0;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
+        sum += 2.0 * p.radius[i];
+        ++count;
+    }
+    if (count == 0) return p.size() > 0 ? 2.0 * p.radius.mean() : 0.0;
+    return sum / static_cast<double>(count);
+}
+
+solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::ostream& log) {
+    fs::path const particlesFile = folder.path / "particles.vtp";
+    if (!fs::exists(particlesFile)) {
+        throw caseio::InputError(folder.name + "/particles.vtp: missing (every time folder a run starts from needs one)");
+    }
+    auto frame = vtkio::readParticles(particlesFile);
+    solver::Scene scene;
+    scene.particles = std::move(frame.particles);
+    scene.box = box;
+    scene.hasForces = frame.hasForces;
+    scene.step = frame.info.step;
+    if (frame.hasOrigin) {
+        scene.originTime = frame.info.originTime;
+        scene.originStep = frame.info.originStep;
+    } else {
+        scene.originTime = frame.hasTime ? frame.info.time : folder.value;
+        scene.originStep = scene.step;
+    }
+    auto& p = scene.particles;
+    if (p.empty()) throw caseio::InputError(folder.name + "/particles.vtp: holds no grains");
+
+    // Fixed grains never move: a velocity in the file is ignored, and said so.
+    Index movingFixed = 0;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (p.fixed[static_cast<std::size_t>(i)] == 0) continue;
+        if (p.velocity.col(i).squaredNorm() > 0.0 || p.angularVelocity.col(i).squaredNorm() > 0.0) ++movingFixed;
+        p.velocity.col(i).setZero();
+        p.angularVelocity.col(i).setZero();
+    }
+    if (movingFixed > 0) {
+        log << "Warning: " << folder.name << "/particles.vtp: " << movingFixed
+            << " fixed grains have a velocity; fixed grains never move, so it is ignored\n";
+    }
+    // Periodic directions: each grain must lie inside the box (positions are wrapped into it).
+    for (Index i = 0; i < p.size(); ++i) p.position.col(i) = box.wrap(p.position.col(i));
+
+    fs::path const contactsFile = folder.path / "contacts.vtp";
+    if (fs::exists(contactsFile)) {
+        scene.history = vtkio::readContacts(contactsFile);
+        for (Index k = 0; k < scene.history.size(); ++k) {
+            auto const& ids = scene.history.ids[static_cast<std::size_t>(k)];
+            for (auto const gid : ids) {
+                if (p.find(gid) < 0) {
+                    throw caseio::InputError(folder.name + "/contacts.vtp: pair " + std::to_string(k) + " names grain " +
+                                             std::to_string(gid) + ", which is not in particles.vtp");
+                }
+            }
+        }
+    } else if (scene.hasForces) {
+        log << "Warning: " << folder.name << "/contacts.vtp is missing: the run starts without contact history"
+            << " (tangential springs and liquid bridges start from zero)\n";
+    }
+    return scene;
+}
+
+TimeFolderWriter::TimeFolderWriter(caseio::CaseDirectory const& run, ControlSettings const& control)
+    : run_(run), control_(control) {}
+
+std::string TimeFolderWriter::uniqueName(double t) const {
+    auto const times = run_.times();
+    for (int precision = control_.timePrecision; precision <= 17; ++precision) {
+        std::string const name = caseio::timeName(t, precision);
+        bool clash = false;
+        for (auto const& f : times) {
+            if (f.name == name && std::abs(f.value - t) > 1e-9 * std::max(1.0, std::abs(t))) clash = true;
+        }
+        if (!clash) return name;
+    }
+    return caseio::timeName(t, 17);
+}
+
+void TimeFolderWriter::operator()(solver::Frame const& frame) {
+    std::string const name = uniqueName(frame.time);
+    caseio::AtomicDirectory folder(run_.root() / name);
+    vtkio::FrameInfo info;
+    info.time = frame.time;
+    info.step = frame.step;
+    info.originTime = frame.originTime;
+    info.originStep = frame.originStep;
+    auto const format = control_.binary ? vtkio::WriteFormat::binary : vtkio::WriteFormat::ascii;
+    vtkio::writeParticles(folder.staging() / "particles.vtp", frame.particles, info, format);
+    if (control_.writeContacts) {
+        vtkio::writeContacts(folder.staging() / "contacts.vtp", frame.contacts, frame.particles, frame.box, info, format);
+    }
+    folder.commit();
+    lastWritten_ = name;
+    updateCollections(run_);
+}
+
+void updateCollections(caseio::CaseDirectory const& run) {
+    std::vector<std::pair<double, std::string>> listing;
+    for (auto const& f : run.times()) listing.emplace_back(f.value, f.name);
+    vtkio::updateCollections(run.root(), listing);
+}
+
+}  // namespace dem::app

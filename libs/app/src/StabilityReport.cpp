@@ -1,0 +1,123 @@
+#include "dem/app/StabilityReport.hpp"
+
+#include "dem/contact/CollisionTime.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <ostream>
+
+namespace dem::app {
+
+namespace {
+
+std::string format(char const* fmt, double a, double b = 0.0) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer, fmt, a, b);
+    return buffer;
+}
+
+}  // namespace
+
+StabilityReport reportStability(ParticleArrays const& p, GranularProperties const& g, CapillaryProperties const& c,
+                                double dt, std::ostream& log, double safeFraction) {
+    StabilityReport report;
+    // The extreme grains: the lightest and heaviest mobile ones, and whether fixed ones exist.
+    Index small = -1, large = -1, fixedGrain = -1;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (p.fixed[static_cast<std::size_t>(i)] != 0) {
+            if (fixedGrain < 0) fixedGrain = i;
+            continue;
+        }
+        if (small < 0 || p.mass[i] < p.mass[small]) small = i;
+        if (large < 0 || p.mass[i] > p.mass[large]) large = i;
+    }
+    if (small < 0) return report;
+
+    struct Candidate {
+        std::string name;
+        double mass;
+        double radiusI, radiusJ;
+    };
+    std::vector<Candidate> candidates;
+    double const ms = p.mass[small], ml = p.mass[large];
+    double const rs = p.radius[small], rl = p.radius[large];
+    auto mm = [](double r) { return 2e3 * r; };
+    candidates.push_back({format("small-small (%.3g mm)", mm(rs)), ms / 2, rs, rs});
+    if (large != small && p.mass[large] > p.mass[small] * (1 + 1e-9)) {
+        candidates.push_back({format("small-large (%.3g, %.3g mm)", mm(rs), mm(rl)), ms * ml / (ms + ml), rs, rl});
+        candidates.push_back({format("large-large (%.3g mm)", mm(rl)), ml / 2, rl, rl});
+    }
+    if (fixedGrain >= 0) {
+        double const rf = p.radius[fixedGrain];
+        candidates.push_back({format("small on fixed (%.3g on %.3g mm)", mm(rs), mm(rf)), ms, rs, rf});
+    }
+
+    report.smallestContactTime = std::numeric_limits<double>::infinity();
+    report.bindingLimit = std::numeric_limits<double>::infinity();
+    std::string bindingPair, bindingName;
+    log << "Collision times and explicit stability limits (physics.md 4.1 and 6.1), dt = " << dt << " s:\n";
+    char line[512];
+    std::snprintf(line, sizeof line, "  %-34s %10s %8s %8s %10s %10s %10s %10s %10s %8s\n", "pair", "t_c [s]", "e", "dt/t_c",
+                  "spring", "normal", "dashpot", "tangent", "lubric.", "worst");
+    log << line;
+    for (auto const& cand : candidates) {
+        auto const collision = contact::LinearCollision::of(g.normalStiffness, g.normalDamping, cand.mass);
+        double lubrication = 0.0;
+        if (c.wet() && c.viscosity > 0.0) {
+            lubrication = 1.5 * std::numbers::pi * cand.radiusI * cand.radiusJ * c.viscosity / c.roughness;
+        }
+        auto const limits = contact::StabilityLimits::of(g.normalStiffness, g.normalDamping, g.tangentialStiffness,
+                                                         g.tangentialDamping, cand.mass, lubrication);
+        double const limitValues[5] = {limits.undampedSpring, limits.dampedNormal, limits.normalDashpot, limits.tangential,
+                                       limits.lubrication};
+        char const* limitNames[5] = {"undamped spring 2/omega0", "damped normal spring-dashpot", "normal dashpot 2m/gammaN",
+                                     "tangential spring-dashpot with rotation", "bridge lubrication at contact"};
+        int worst = 0;
+        for (int k = 1; k < 5; ++k) {
+            if (limitValues[k] < limitValues[worst]) worst = k;
+        }
+        PairStability ps{cand.name, cand.mass, collision.contactTimeClamped, collision.restitutionClamped,
+                         limitValues[worst], limitNames[worst]};
+        report.pairs.push_back(ps);
+        if (std::isfinite(collision.contactTimeClamped)) {
+            report.smallestContactTime = std::min(report.smallestContactTime, collision.contactTimeClamped);
+        }
+        if (limitValues[worst] < report.bindingLimit) {
+            report.bindingLimit = limitValues[worst];
+            bindingPair = cand.name;
+            bindingName = limitNames[worst];
+        }
+        auto ratio = [&](double limit) { return std::isfinite(limit) ? dt / limit : 0.0; };
+        std::snprintf(line, sizeof line, "  %-34s %10.4g %8.4f %8.4f %10.3f %10.3f %10.3f %10.3f %10.3f %8.3f\n",
+                      cand.name.c_str(), collision.contactTimeClamped, collision.restitutionClamped,
+                      dt / collision.contactTimeClamped, ratio(limits.undampedSpring), ratio(limits.dampedNormal),
+                      ratio(limits.normalDashpot), ratio(limits.tangential), ratio(limits.lubrication),
+                      dt / limitValues[worst]);
+        log << line;
+    }
+    log << "  (columns spring..lubric.: dt over each limit; a ratio above 1 is unstable)\n";
+    std::snprintf(line, sizeof line,
+                  "Smallest collision time %.4g s: dt/t_c = %.4f (%.1f steps per contact); binding limit %.4g s, dt at %.3f of it\n",
+                  report.smallestContactTime, dt / report.smallestContactTime, report.smallestContactTime / dt,
+                  report.bindingLimit, dt / report.bindingLimit);
+    log << line;
+    report.safe = dt <= safeFraction * report.bindingLimit;
+    if (!report.safe) {
+        std::snprintf(line, sizeof line,
+                      "Warning: deltaT = %.4g s is beyond %.2f of the binding stability limit %.4g s (%s, %s);"
+                      " several simultaneous contacts lower the real limit by up to sqrt(2): reduce deltaT to at most %.3g s\n",
+                      dt, safeFraction, report.bindingLimit, bindingName.c_str(), bindingPair.c_str(),
+                      safeFraction * report.bindingLimit);
+        log << line;
+    }
+    if (report.smallestContactTime / dt < 10.0) {
+        std::snprintf(line, sizeof line, "Warning: only %.1f steps per contact; at least 20 resolve a collision well (physics.md 6.1)\n",
+                      report.smallestContactTime / dt);
+        log << line;
+    }
+    return report;
+}
+
+}  // namespace dem::app

@@ -1,0 +1,269 @@
+// wetFlowSolver on case directories, run as a user would run it (issue 3, "Done when"):
+// a hand-made two-grain case gives the analytic restitution; a restart from any written time
+// folder follows the uninterrupted run bit for bit; bad input and numerical failure stop cleanly.
+
+#include "ApplicationTestSupport.hpp"
+
+#include "dem/caseio/CaseDirectory.hpp"
+#include "dem/contact/CollisionTime.hpp"
+#include "dem/vtkio/ContactFile.hpp"
+#include "dem/vtkio/ParticleFile.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <random>
+
+namespace {
+
+namespace fs = std::filesystem;
+using dem::test::readText;
+using dem::test::runApplication;
+using dem::test::TemporaryCase;
+using dem::test::writeText;
+
+fs::path const tutorial = fs::path(DEM_SOURCE_DIR) / "tutorials" / "binaryCollision";
+
+void copyCase(fs::path const& from, fs::path const& to) {
+    for (char const* part : {"system", "constant", "0"}) {
+        fs::copy(from / part, to / part, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+}
+
+std::string header(std::string const& location, std::string const& object) {
+    return "FoamFile\n{\n    format ascii;\n    class dictionary;\n    location \"" + location + "\";\n    object " + object +
+           ";\n}\n";
+}
+
+bool bitEqual(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+template <class Matrix>
+::testing::AssertionResult matricesBitEqual(Matrix const& a, Matrix const& b, char const* what) {
+    if (a.rows() != b.rows() || a.cols() != b.cols()) return ::testing::AssertionFailure() << what << ": sizes differ";
+    for (Eigen::Index j = 0; j < a.cols(); ++j) {
+        for (Eigen::Index i = 0; i < a.rows(); ++i) {
+            if (!bitEqual(a(i, j), b(i, j))) {
+                return ::testing::AssertionFailure() << what << " differs at (" << i << ", " << j << "): " << a(i, j)
+                                                     << " vs " << b(i, j);
+            }
+        }
+    }
+    return ::testing::AssertionSuccess();
+}
+
+TEST(WetFlowSolver, HandMadeTwoGrainCaseGivesTheAnalyticRestitution) {
+    TemporaryCase run("twoGrains");
+    copyCase(tutorial, run.path());
+    auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Smallest collision time"), std::string::npos) << r.output;
+
+    dem::caseio::CaseDirectory const c(run.path());
+    auto const latest = c.latestTime();
+    ASSERT_TRUE(latest.has_value());
+    EXPECT_NEAR(latest->value, 9.6e-6, 1e-18);  // endTime of tutorials/binaryCollision/system/controlDict (80 steps)
+    auto const frame = dem::vtkio::readParticles(latest->path / "particles.vtp");
+    auto const& p = frame.particles;
+    double const v0 = 0.1;  // 0.05 and -0.05 m/s in the hand-made 0/particles.vtp
+    double const e = -(p.velocity(0, 0) - p.velocity(0, 1)) / v0;
+    double const d = 0.8e-3, m = 2600.0 * std::numbers::pi / 6 * d * d * d;
+    double const exact = dem::contact::LinearCollision::of(1e6, 0.5, m / 2).restitutionClamped;
+    EXPECT_NEAR(exact, 0.3465, 5e-4);  // physics.md 4.1 table, ss row, clamped
+    EXPECT_NEAR(e, exact, 0.045);      // physics.md 8 item 3: a single collision at dt
+    // No lateral drift in a head-on collision, momentum conserved (equal masses).
+    EXPECT_NEAR(p.velocity(0, 0) + p.velocity(0, 1), 0.0, 1e-15);
+
+    // Every written time folder is listed in both collections.
+    std::string const pvd = readText(run.path() / "particles.pvd");
+    std::string const cpvd = readText(run.path() / "contacts.pvd");
+    for (auto const& t : c.times()) {
+        EXPECT_NE(pvd.find("\"" + t.name + "/particles.vtp\""), std::string::npos) << t.name;
+        if (t.name != "0") {
+            EXPECT_NE(cpvd.find("\"" + t.name + "/contacts.vtp\""), std::string::npos) << t.name;
+        }
+    }
+    EXPECT_EQ(c.times().size(), 9u);  // 0 and every 10 steps of 80: 0, 1.2e-06, ..., 9.6e-06
+    EXPECT_TRUE(fs::exists(run.path() / "postProcessing" / "energy" / "energy.dat"));
+}
+
+/// A small wet scene: a fixed base of 1.6 mm grains and three loose layers of polydisperse grains
+/// with random velocities, periodic in x and y, on a 25 degree incline.
+void writeWetScene(fs::path const& root, std::uint32_t seed) {
+    writeText(root / "system" / "controlDict",
+              header("system", "controlDict") +
+                  "startFrom latestTime;\nendTime 7.2e-4;\ndeltaT 1.2e-7;\nwriteControl timeStep;\nwriteInterval 1500;\n"
+                  "writeFormat binary;\nwriteContacts yes;\nenergyInterval 6e-5;\n");
+    writeText(root / "constant" / "granularProperties",
+              header("constant", "granularProperties") + "rho 2600;\nkn 1e6;\nkt 8e5;\ngammaN 0.5;\ngammaT 0.5;\nmu 0.4;\n");
+    writeText(root / "constant" / "capillaryProperties",
+              header("constant", "capillaryProperties") +
+                  "model richefeu;\ncohesionStress 117.52;\nviscosity 0.2;\n");
+    writeText(root / "constant" / "gravity", header("constant", "gravity") + "g 9.81;\ninclination 25;\n");
+    int const n = 4;
+    double const spacing = 1.62e-3, period = n * spacing;
+    writeText(root / "constant" / "domain", header("constant", "domain") + "period (" + std::to_string(period) + " " +
+                                                std::to_string(period) + ");\n");
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> radius(0.6e-3, 0.8e-3), speed(-0.3, 0.3), jitter(-2e-5, 2e-5);
+    dem::ParticleArrays p;
+    p.resize(n * n * 4);
+    dem::Index k = 0;
+    for (int layer = 0; layer < 4; ++layer) {
+        for (int i = 0; i < n; ++i) {
+            for (int j = 0; j < n; ++j, ++k) {
+                p.id[static_cast<std::size_t>(k)] = 100 + k;
+                bool const base = layer == 0;
+                p.fixed[static_cast<std::size_t>(k)] = base ? 1 : 0;
+                p.radius[k] = base ? 0.8e-3 : radius(rng);
+                p.position.col(k) << (i + 0.5) * spacing + (base ? 0 : jitter(rng)), (j + 0.5) * spacing + (base ? 0 : jitter(rng)),
+                    0.8e-3 + layer * spacing;
+                if (!base) p.velocity.col(k) << speed(rng), speed(rng), speed(rng) - 0.2;
+            }
+        }
+    }
+    fs::create_directories(root / "0");
+    dem::vtkio::writeParticles(root / "0" / "particles.vtp", p, {}, dem::vtkio::WriteFormat::binary);
+}
+
+TEST(WetFlowSolver, RestartFromAnyTimeFolderIsBitIdentical) {
+    TemporaryCase whole("restartWhole");
+    writeWetScene(whole.path(), 7);
+    auto const r = runApplication("wetFlowSolver", "-case " + whole.path().string() + " -quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    dem::caseio::CaseDirectory const reference(whole.path());
+    auto const times = reference.times();
+    ASSERT_EQ(times.size(), 5u);  // 0 and steps 1500, 3000, 4500, 6000 (endTime 7.2e-4 s / 1.2e-7 s)
+    auto const endFolder = times.back();
+    auto const endParticles = dem::vtkio::readParticles(endFolder.path / "particles.vtp");
+    auto const endContacts = dem::vtkio::readContacts(endFolder.path / "contacts.vtp");
+    // The test means something only if the end state has contacts, bridges and moving grains.
+    ASSERT_GT(endContacts.size(), 20);
+    int bridgesWithoutContact = 0, bridges = 0;
+    for (dem::Index c = 0; c < endContacts.size(); ++c) {
+        bridges += endContacts.bridge[static_cast<std::size_t>(c)];
+        bridgesWithoutContact += endContacts.bridge[static_cast<std::size_t>(c)] && endContacts.normalForce[c] < 0.0;
+    }
+    ASSERT_GT(bridges, 10);
+    EXPECT_GT(bridgesWithoutContact, 0);  // some bridges hold grains apart (tensile pairs)
+
+    for (std::size_t from = 1; from + 1 < times.size(); ++from) {
+        TemporaryCase restarted("restart" + std::to_string(from));
+        for (char const* part : {"system", "constant"}) fs::copy(whole.path() / part, restarted.path() / part, fs::copy_options::recursive);
+        fs::copy(times[from].path, restarted.path() / times[from].name, fs::copy_options::recursive);
+        auto const rr = runApplication("wetFlowSolver", "-case " + restarted.path().string() + " -quiet");
+        ASSERT_EQ(rr.status, 0) << rr.output;
+        fs::path const end = restarted.path() / endFolder.name;
+        ASSERT_TRUE(fs::exists(end / "particles.vtp")) << "restart from " << times[from].name;
+        auto const p = dem::vtkio::readParticles(end / "particles.vtp");
+        auto const c = dem::vtkio::readContacts(end / "contacts.vtp");
+        SCOPED_TRACE("restart from time folder " + times[from].name);
+        EXPECT_EQ(p.particles.id, endParticles.particles.id);
+        EXPECT_TRUE(matricesBitEqual(p.particles.position, endParticles.particles.position, "position"));
+        EXPECT_TRUE(matricesBitEqual(p.particles.velocity, endParticles.particles.velocity, "velocity"));
+        EXPECT_TRUE(matricesBitEqual(p.particles.angularVelocity, endParticles.particles.angularVelocity, "angularVelocity"));
+        EXPECT_TRUE(matricesBitEqual(p.particles.force, endParticles.particles.force, "force"));
+        ASSERT_EQ(c.ids, endContacts.ids);
+        EXPECT_EQ(c.bridge, endContacts.bridge);
+        EXPECT_TRUE(matricesBitEqual(c.tangentialSpring, endContacts.tangentialSpring, "tangentialSpring"));
+        EXPECT_TRUE(matricesBitEqual(c.tangentialForce, endContacts.tangentialForce, "tangentialForce"));
+        EXPECT_TRUE(matricesBitEqual(c.normalForce, endContacts.normalForce, "normalForce"));
+        EXPECT_TRUE(bitEqual(p.info.time, endParticles.info.time));
+        EXPECT_EQ(p.info.step, endParticles.info.step);
+    }
+}
+
+TEST(WetFlowSolver, RestartDropsEnergyRowsAfterTheStartTime) {
+    TemporaryCase run("energyRows");
+    writeWetScene(run.path(), 11);
+    ASSERT_EQ(runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet").status, 0);
+    std::string const uninterrupted = readText(run.path() / "postProcessing" / "energy" / "energy.dat");
+    // Go back to the second time folder and run again: the table must come out the same.
+    auto const times = dem::caseio::CaseDirectory(run.path()).times();
+    for (std::size_t k = 2; k < times.size(); ++k) fs::remove_all(times[k].path);
+    ASSERT_EQ(runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet").status, 0);
+    EXPECT_EQ(readText(run.path() / "postProcessing" / "energy" / "energy.dat"), uninterrupted);
+}
+
+TEST(WetFlowSolver, NumericalFailureStopsWithAReasonAndLeavesNoPartialFolder) {
+    TemporaryCase run("failure");
+    copyCase(tutorial, run.path());
+    // 5e-6 s is three times the small-small contact time (physics.md 4.1): the grains go through
+    // each other in one or two steps.
+    std::string control = readText(run.path() / "system" / "controlDict");
+    control.replace(control.find("deltaT          1.2e-07;"), std::strlen("deltaT          1.2e-07;"), "deltaT 5e-7;");
+    control.replace(control.find("energyInterval  1.2e-07;"), std::strlen("energyInterval  1.2e-07;"), "energyInterval 5e-7;");
+    control.replace(control.find("writeInterval   10;"), std::strlen("writeInterval   10;"), "writeInterval 2;");
+    writeText(run.path() / "system" / "controlDict", control);
+    // Faster grains, so that one step overlaps them deeply.
+    std::string grains = readText(run.path() / "0" / "particles.vtp");
+    grains.replace(grains.find("0.05 0 0  -0.05 0 0"), std::strlen("0.05 0 0  -0.05 0 0"), "40 0 0  -40 0 0");
+    writeText(run.path() / "0" / "particles.vtp", grains);
+    auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    EXPECT_EQ(r.status, 3) << r.output;
+    EXPECT_NE(r.output.find("numerical failure"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("deltaT"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("grains 1 and 2"), std::string::npos) << r.output;
+    for (auto const& entry : fs::directory_iterator(run.path())) {
+        EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+    }
+    // Every listed time folder is whole.
+    for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) {
+        EXPECT_NO_THROW(dem::vtkio::readParticles(t.path / "particles.vtp")) << t.name;
+    }
+}
+
+struct BadInput {
+    char const* name;
+    char const* file;
+    char const* find;
+    char const* replace;
+    char const* message;
+};
+
+class WetFlowSolverBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(WetFlowSolverBadInput, OneClearMessageAndTheCaseUntouched) {
+    auto const& bad = GetParam();
+    TemporaryCase run("badInput");
+    copyCase(tutorial, run.path());
+    fs::path const file = run.path() / bad.file;
+    std::string text = readText(file);
+    auto const at = text.find(bad.find);
+    ASSERT_NE(at, std::string::npos) << bad.find;
+    text.replace(at, std::strlen(bad.find), bad.replace);
+    writeText(file, text);
+    auto listing = [&] {
+        std::vector<std::string> names;
+        for (auto const& e : fs::recursive_directory_iterator(run.path())) names.push_back(e.path().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    };
+    auto const before = listing();
+    auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find(bad.message), std::string::npos) << r.output;
+    EXPECT_EQ(listing(), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Dictionaries, WetFlowSolverBadInput,
+    ::testing::Values(BadInput{"NegativeStiffnessNamesTheFile", "constant/granularProperties", "kn      1e6;", "kn -1e6;", "constant/granularProperties:"},
+                      BadInput{"NegativeStiffnessSaysTheBound", "constant/granularProperties", "kn      1e6;", "kn -1e6;", "'kn' must be > 0"},
+                      BadInput{"UnknownModel", "constant/capillaryProperties", "model   none;", "model richfeu;", "valid: none, richefeu"},
+                      BadInput{"InclinationBeyond90", "constant/gravity", "inclination  0;", "inclination 95;", "inclination"},
+                      BadInput{"ZeroTimeStep", "system/controlDict", "deltaT          1.2e-07;", "deltaT 0;", "deltaT"},
+                      BadInput{"EndTimeNotANumber", "system/controlDict", "endTime         9.6e-06;", "endTime abc;", "system/controlDict:"},
+                      BadInput{"PeriodShorterThanTwoGrains", "constant/domain", "period  (0 0);", "period (0.001 0);", "must exceed twice"},
+                      BadInput{"NegativeRadius", "0/particles.vtp", "0.0004 0.0004", "0.0004 -0.0004", "radius"}),
+    [](::testing::TestParamInfo<BadInput> const& info) { return std::string(info.param.name); });
+
+TEST(WetFlowSolver, NoTimeFolderIsOneClearMessage) {
+    TemporaryCase run("noTime");
+    copyCase(tutorial, run.path());
+    fs::remove_all(run.path() / "0");
+    auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("no time folder"), std::string::npos) << r.output;
+}
+
+}  // namespace
