@@ -14,7 +14,7 @@ function(dem_add_test folder name)
                        PROPERTIES LABELS ${folder})
 endfunction()
 
-set(DEM_TEST_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post applications tutorials
+set(DEM_TEST_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post applications etc tutorials
     CACHE STRING "The test folders to build (all by default)")
 foreach(folder ${DEM_TEST_FOLDERS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)

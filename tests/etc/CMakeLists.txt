@@ -1,0 +1,4 @@
+# The shell functions of etc/ (RunFunctions, CleanFunctions), exercised as an Allrun uses them.
+add_test(NAME etc:RunAndCleanFunctions
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/RunAndCleanFunctionsTest.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(etc:RunAndCleanFunctions PROPERTIES LABELS etc)
