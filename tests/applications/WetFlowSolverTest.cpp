@@ -255,7 +255,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"EndTimeNotANumber", "system/controlDict", "endTime         9.6e-06;", "endTime abc;", "system/controlDict:"},
                       BadInput{"PeriodShorterThanTwoGrains", "constant/domain", "period  (0 0);", "period (0.001 0);", "must exceed twice"},
                       BadInput{"NegativeRadius", "0/particles.vtp", "0.0004 0.0004", "0.0004 -0.0004", "radius"}),
-    [](::testing::TestParamInfo<BadInput> const& info) { return std::string(info.param.name); });
+    [](::testing::TestParamInfo<BadInput> const& param) { return std::string(param.param.name); });
 
 TEST(WetFlowSolver, NoTimeFolderIsOneClearMessage) {
     TemporaryCase run("noTime");

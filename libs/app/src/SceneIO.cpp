@@ -106,7 +106,10 @@ void TimeFolderWriter::operator()(solver::Frame const& frame) {
     info.originTime = frame.originTime;
     info.originStep = frame.originStep;
     auto const format = control_.binary ? vtkio::WriteFormat::binary : vtkio::WriteFormat::ascii;
-    vtkio::writeParticles(folder.staging() / "particles.vtp", frame.particles, info, format);
+    // `force` holds the contact forces (gravity excluded): a restart adds gravity as a step does.
+    ParticleArrays grains = frame.particles;
+    grains.force = frame.contactForce;
+    vtkio::writeParticles(folder.staging() / "particles.vtp", grains, info, format);
     if (control_.writeContacts) {
         vtkio::writeContacts(folder.staging() / "contacts.vtp", frame.contacts, frame.particles, frame.box, info, format);
     }

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace dem::solver {
 
@@ -30,6 +31,7 @@ public:
 
 struct Frame {
     ParticleArrays const& particles;
+    Eigen::Matrix3Xd const& contactForce;  ///< the pair (and wall) forces on each grain, gravity excluded [N]
     ContactArrays const& contacts;
     Box const& box;
     double time;
@@ -65,6 +67,16 @@ struct Observers {
     std::function<void(Frame const&)> write;
     std::function<void(EnergySample const&)> energy;
     std::function<void(Progress const&)> progress;
+    /// Asked at every energy sample: true ends the run after one more step (which is written).
+    std::function<bool(EnergySample const&)> stopWhen;
+};
+
+/// No walls: the flow has none (the rough base is made of fixed grains). A wall type adds its
+/// forces after the pair forces (apply) and moves at the end of each step (move).
+struct NoWalls {
+    static constexpr bool active = false;
+    void apply(ParticleArrays&, Eigen::Matrix3Xd const&, double) {}
+    void move(double) {}
 };
 
 /// Wall time per phase [s].
@@ -73,13 +85,13 @@ struct PhaseTimes {
     std::array<double, 5> seconds{};
 };
 
-template <class Law>
+template <class Law, class Walls = NoWalls>
 class TimeLoop {
 public:
     enum Phase { integratePhase, neighbourPhase, forcesPhase, observePhase, checksPhase };
 
-    TimeLoop(Law const& law, RunControl const& control, Scene& scene)
-        : law_(law), control_(control), scene_(scene), list_(law.reach(), control.skin) {
+    TimeLoop(Law const& law, RunControl const& control, Scene& scene, Walls walls = {})
+        : law_(law), control_(control), scene_(scene), list_(law.reach(), control.skin), walls_(std::move(walls)) {
         integrator_.dampingVelocity = control.dampingVelocity;
         auto& p = scene_.particles;
         if (p.size() == 0) throw std::invalid_argument("TimeLoop: no grains");
@@ -89,12 +101,18 @@ public:
         list_.seedHistory(scene_.history);
         list_.build(p, scene_.box);
         if (!scene_.hasForces) {
-            // A fresh start: F_0 from the initial state, the dashpots seeing the initial velocities.
+            // A fresh start: F_0 from the initial state, the dashpots seeing the initial velocities;
+            // the pair history is left as it was (this evaluation is not a step).
+            auto const history = list_.states();
             p.clearForces();
-            scene_.gravity.apply(p);
             stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, p.velocity, p.angularVelocity, control_.deltaT);
-            scene_.hasForces = true;
+            if constexpr (Walls::active) walls_.apply(p, p.velocity, control_.deltaT);
+            list_.states() = history;
         }
+        // The stored forces are the contact forces; gravity is added here exactly as in a step,
+        // so a restart reconstructs F_n bit for bit.
+        scene_.gravity.apply(p);
+        scene_.hasForces = true;
         rebuildNext_ = true;  // the first step rebuilds, exactly as after a write
     }
 
@@ -102,6 +120,8 @@ public:
     double time() const { return scene_.timeAt(scene_.step, control_.deltaT); }
     neighbour::VerletList const& neighbours() const { return list_; }
     PhaseTimes const& phaseTimes() const { return times_; }
+    Walls& walls() { return walls_; }
+    Walls const& walls() const { return walls_; }
     neighbour::PairLoopStatistics const& lastStatistics() const { return stats_; }
     double meanMass() const { return meanMass_; }
     double meanDiameter() const { return meanDiameter_; }
@@ -116,7 +136,10 @@ public:
         });
         timed(neighbourPhase, [&] { rebuildIfNeeded(); });
         timed(forcesPhase, [&] { computeForces(record); });
-        timed(integratePhase, [&] { integrator_.secondHalf(p, dt); });
+        timed(integratePhase, [&] {
+            integrator_.secondHalf(p, dt);
+            if constexpr (Walls::active) walls_.move(dt);
+        });
         ++scene_.step;
         timed(checksPhase, [&] {
             checkOverlap();
@@ -140,13 +163,19 @@ public:
                 timed(observePhase, [&] {
                     checkState();  // never write a broken state
                     ContactArrays const contacts = neighbour::activePairs(list_, scene_.particles, &record);
-                    observers.write(Frame{scene_.particles, contacts, scene_.box, time(), scene_.step,
+                    observers.write(Frame{scene_.particles, contactForce_, contacts, scene_.box, time(), scene_.step,
                                           scene_.originTime, scene_.originStep});
                 });
                 rebuildNext_ = true;  // a restart from this frame rebuilds here too: bit-identical
             }
-            if (observers.energy && control_.energyEvery > 0 && scene_.step % control_.energyEvery == 0) {
-                timed(observePhase, [&] { observers.energy(energySample()); });
+            if (control_.energyEvery > 0 && scene_.step % control_.energyEvery == 0 && (observers.energy || observers.stopWhen)) {
+                timed(observePhase, [&] {
+                    auto const sample = energySample();
+                    if (observers.energy) observers.energy(sample);
+                    if (observers.stopWhen && scene_.step + 1 < control_.endStep && observers.stopWhen(sample)) {
+                        control_.endStep = scene_.step + 1;
+                    }
+                });
             }
             if (observers.progress && ((scene_.step & 63) == 0 || scene_.step == control_.endStep)) {
                 auto const now = std::chrono::steady_clock::now();
@@ -205,9 +234,11 @@ private:
         auto& p = scene_.particles;
         integrator_.dampingVelocities(p, control_.deltaT, dampingVelocity_, dampingAngularVelocity_);
         p.clearForces();
-        scene_.gravity.apply(p);
         stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dampingVelocity_, dampingAngularVelocity_,
                                               control_.deltaT, record);
+        if constexpr (Walls::active) walls_.apply(p, dampingVelocity_, control_.deltaT);
+        if (record != nullptr) contactForce_ = p.force;  // what particles.vtp stores as `force`
+        scene_.gravity.apply(p);
     }
 
     std::string where() const {
@@ -282,6 +313,8 @@ private:
     RunControl control_;
     Scene& scene_;
     neighbour::VerletList list_;
+    Walls walls_;
+    Eigen::Matrix3Xd contactForce_;
     integrate::VelocityVerlet integrator_;
     Eigen::Matrix3Xd dampingVelocity_;
     Eigen::Matrix3Xd dampingAngularVelocity_;

@@ -15,8 +15,9 @@
 namespace dem::vtkio {
 
 /// Write the grains of p (centre, id, radius, velocity, angularVelocity, fixed; and, beyond the
-/// contract, `force` and `torque` Float64 x3, the forces of the last step that a bit-exact
-/// restart needs) and the frame info to file, replacing it atomically (a reader never sees a half-written file).
+/// contract, `force` and `torque` Float64 x3: the contact forces, which the solver stores without
+/// gravity, and torques of the last step, which a bit-exact restart needs) and the frame info to
+/// file, replacing it atomically (a reader never sees a half-written file).
 /// Throws std::runtime_error (std::system_error from caseio::writeFileAtomically) naming the
 /// file if it cannot be written.
 void writeParticles(std::filesystem::path const& file, ParticleArrays const& p, FrameInfo info,
