@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <vector>
 
 namespace {
@@ -87,6 +88,9 @@ struct PairCase {
     double tableRestitution;  // e' of physics.md 4.1 table
     double tableContactTime;  // t_c' of physics.md 4.1 table [s]
 };
+
+/// gtest and ctest name a case by its pair.
+void PrintTo(PairCase const& c, std::ostream* os) { *os << c.name; }
 
 // physics.md 4.1 table, clamped columns e' and t_c'.
 PairCase const pairCases[] = {

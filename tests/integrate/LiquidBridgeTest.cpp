@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <numbers>
 
 namespace {
@@ -21,6 +22,9 @@ struct PairCase {
     double tableWork;    ///< W_cap of physics.md 2.2 [J]
     double tableEscape;  ///< sqrt(2 W_cap / m_eff) of physics.md 2.2 [m/s]
 };
+
+/// gtest and ctest name a case by its pair.
+void PrintTo(PairCase const& c, std::ostream* os) { *os << c.name; }
 
 // physics.md 2.2 table (W_cap column) and the escape speeds below it.
 PairCase const pairCases[] = {
@@ -36,10 +40,11 @@ double capillaryWork(double di, double dj) {
     return kappa * std::sqrt(di * dj / 4) * lambda * (1.0 - std::exp(-c.ruptureDistance / lambda));
 }
 
-/// A pair touching at gap 0 (the bridge forms at the first force evaluation, physics.md 3), moving
-/// apart at relative speed v0 in the centre-of-mass frame.
+/// A bonded pair (a bridge formed at an earlier contact) just touching at gap 0, moving apart at
+/// relative speed v0 in the centre-of-mass frame.
 solver::Scene separatingPair(double di, double dj, double v0) {
     solver::Scene scene = twoGrains(di, dj, false, 0.0);
+    bond(scene);
     auto& p = scene.particles;
     double const mi = p.mass[0], mj = p.mass[1];
     p.velocity.col(0) << -v0 * mj / (mi + mj), 0, 0;  // i on the left moves left
@@ -97,7 +102,7 @@ TEST_P(PullApart, FinalSpeedFromTheCapillaryWork) {
     solver::Scene scene = separatingPair(c.di, c.dj, v0);
     auto& p = scene.particles;
     solver::TimeLoop<contact::CapillaryContact> loop(capillaryLaw(), runControl(dt0), scene);
-    ASSERT_EQ(loop.neighbours().bridgeCount(), 1u) << "the bridge forms at g = 0";
+    ASSERT_EQ(loop.neighbours().bridgeCount(), 1u) << "a bonded pair";
     int steps = 0;
     while (loop.neighbours().bridgeCount() > 0 && steps < 1000000) {
         loop.advance();

@@ -77,6 +77,14 @@ inline solver::Scene twoGrains(double di, double dj, bool fixedJ, double gap) {
     return scene;
 }
 
+/// The pair of twoGrains joined by a liquid bridge formed at an earlier contact: the restart
+/// history a TimeLoop starts from (a fresh start's first force evaluation changes no pair state).
+inline void bond(solver::Scene& scene) {
+    scene.history.resize(1);
+    scene.history.ids[0] = {scene.particles.id[0], scene.particles.id[1]};
+    scene.history.bridge[0] = 1;
+}
+
 inline solver::RunControl runControl(double dt, integrate::DampingVelocity damping = integrate::DampingVelocity::predicted) {
     solver::RunControl control;
     control.deltaT = dt;

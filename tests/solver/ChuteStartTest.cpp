@@ -1,0 +1,181 @@
+// A dry and a wet scene of a few hundred grains on a base of fixed grains in a periodic box,
+// tilted to 25 deg (the paper's middle angle), run for a few thousand steps through
+// TimeLoop::run: the loop keeps every grain, never fails, the grains stay above the base, the
+// kinetic energy grows from rest, and only the wet law makes liquid bridges.
+
+#include "dem/contact/Laws.hpp"
+#include "dem/solver/TimeLoop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+namespace {
+
+using namespace dem;
+
+// Table 1 of the paper (physics.md 1) and the defaults of physics.md "Decisions".
+constexpr double kn = 1e6, kt = 8e5, gammaN = 0.5, gammaT = 0.5, mu = 0.4, rho = 2600.0, dt = 1.2e-7;
+constexpr double meanDiameter = 1.0667e-3;
+constexpr double alpha = 25.0;  // [deg], physics.md 1
+
+constexpr int baseCells = 8;          // 8 x 8 fixed grains
+constexpr double baseRadius = 0.8e-3; // 1.6 mm base grains
+// Base grid spacing: narrow enough that no 0.4 mm grain passes between four base grains
+// (pocket half-diagonal 1.167 mm < 0.8 + 0.4 mm), wide enough that grains of neighbouring
+// columns (radii <= 0.8 mm, jitter 0.01 mm) never overlap.
+constexpr double spacing = 1.65e-3;
+constexpr int layers = 5;             // mobile grains per column
+
+template <class Law>
+Law paperLaw() {
+    Law law{};
+    law.normal = {kn, gammaN};
+    law.tangential = {kt, gammaT, mu};
+    if constexpr (Law::hasCohesion) {
+        law.cohesion.kappa = 117.52 * meanDiameter;
+        law.cohesion.bridgeVolume = 1.214e-12;
+        law.cohesion.ruptureDistance = contact::RichefeuCapillary::ruptureDistanceOf(1.214e-12, 0.0);
+    }
+    if constexpr (Law::hasViscous) law.viscous = {0.2, 1e-3 * meanDiameter};
+    return law;
+}
+
+/// A fixed monolayer of 1.6 mm grains on a grid at z = 0, and above each base grain a column of
+/// mobile grains with radii uniform in [0.4, 0.8] mm, each resting on the one below at a gap of
+/// +-10 nm with 0.01 mm of horizontal jitter: a loose lattice that starts touching (so that
+/// bridges form in the wet scene) and at rest.
+solver::Scene chuteScene(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> radius(0.4e-3, 0.8e-3), side(-0.01e-3, 0.01e-3), gap(-1e-8, 1e-8);
+    int const columns = baseCells * baseCells;
+    solver::Scene scene;
+    scene.box.periodX = scene.box.periodY = baseCells * spacing;
+    scene.gravity = boundary::Gravity::inclined(9.81, alpha);
+    auto& p = scene.particles;
+    p.resize(columns * (layers + 1));
+    Index i = 0;
+    for (int cx = 0; cx < baseCells; ++cx) {
+        for (int cy = 0; cy < baseCells; ++cy) {
+            Eigen::Vector3d below((cx + 0.5) * spacing, (cy + 0.5) * spacing, 0.0);
+            double belowRadius = baseRadius;
+            p.position.col(i) = below;
+            p.radius[i] = baseRadius;
+            p.fixed[static_cast<std::size_t>(i)] = 1;
+            ++i;
+            for (int k = 0; k < layers; ++k, ++i) {
+                double const r = radius(rng);
+                double const dx = side(rng), dy = side(rng);
+                double const contact = belowRadius + r + gap(rng);
+                Eigen::Vector3d const centre = below + Eigen::Vector3d(dx, dy, std::sqrt(contact * contact - dx * dx - dy * dy));
+                p.position.col(i) = centre;
+                p.radius[i] = r;
+                below = centre;
+                belowRadius = r;
+            }
+        }
+    }
+    for (Index k = 0; k < p.size(); ++k) p.id[static_cast<std::size_t>(k)] = 10 + 3 * k;
+    p.setDensity(rho);
+    return scene;
+}
+
+struct Outcome {
+    std::vector<double> kinetic;   ///< translational KE samples [J]
+    std::size_t fewestBridges = 0; ///< over the samples after the first
+    std::size_t mostBridges = 0;
+    std::size_t contacts = 0;      ///< at the end
+    long long rebuilds = 0;
+};
+
+template <class Law>
+Outcome runChute(solver::Scene& scene, Index steps) {
+    solver::RunControl control;
+    control.deltaT = dt;
+    control.endStep = steps;
+    control.energyEvery = steps / 10;
+    control.skin = 0.05e-3;  // physics.md 7.3 item 4
+    Outcome out;
+    out.fewestBridges = ~std::size_t{0};
+    solver::TimeLoop<Law> loop(paperLaw<Law>(), control, scene);
+    solver::Observers observers;
+    observers.energy = [&](solver::EnergySample const& e) {
+        out.kinetic.push_back(e.kineticEnergy);
+        if (e.step > 0) {
+            out.fewestBridges = std::min(out.fewestBridges, e.bridges);
+            out.mostBridges = std::max(out.mostBridges, e.bridges);
+        }
+    };
+    EXPECT_NO_THROW(loop.run(observers, true));
+    out.contacts = loop.neighbours().contactCount();
+    out.rebuilds = loop.neighbours().buildCount();
+    EXPECT_EQ(scene.step, steps);
+    return out;
+}
+
+template <class Law>
+void checkChute(char const* name, bool wet) {
+    solver::Scene scene = chuteScene(wet ? 17u : 18u);
+    auto const& p = scene.particles;
+    auto const idsBefore = p.id;
+    Index const grains = p.size(), mobile = p.mobileCount();
+    ASSERT_EQ(mobile, baseCells * baseCells * layers);
+    Eigen::Matrix3Xd const basePositions = p.position;
+
+    Index const steps = 5000;
+    auto const out = runChute<Law>(scene, steps);
+
+    // Every grain kept, with its id, and the base unmoved.
+    ASSERT_EQ(p.size(), grains) << name;
+    EXPECT_EQ(p.mobileCount(), mobile) << name;
+    auto sortedBefore = idsBefore, sortedAfter = p.id;
+    std::sort(sortedBefore.begin(), sortedBefore.end());
+    std::sort(sortedAfter.begin(), sortedAfter.end());
+    EXPECT_EQ(sortedAfter, sortedBefore) << name;
+    double lowest = 1.0, fastest = 0.0;
+    for (Index i = 0; i < p.size(); ++i) {
+        ASSERT_TRUE(p.position.col(i).allFinite() && p.velocity.col(i).allFinite()) << name;
+        if (p.fixed[static_cast<std::size_t>(i)] != 0) {
+            EXPECT_EQ(p.position.col(i), basePositions.col(p.indexOf(p.id[static_cast<std::size_t>(i)]))) << name;
+            EXPECT_EQ(p.velocity.col(i).norm(), 0.0);
+            continue;
+        }
+        lowest = std::min(lowest, p.position(2, i));
+        fastest = std::max(fastest, p.velocity.col(i).norm());
+    }
+    // Above the base: the lowest a mobile centre can sit is in a pocket of four base grains, 0.28 mm
+    // above their centres for a 0.4 mm grain; here the bottom grains rest on top of a base grain.
+    EXPECT_GT(lowest, baseRadius) << name;
+
+    // Kinetic energy from rest: zero at the start, then growing as the columns start to move.
+    ASSERT_GE(out.kinetic.size(), 3u);
+    std::printf("[ measured ] %s: KE samples", name);
+    for (double e : out.kinetic) std::printf(" %.3e", e);
+    std::printf(" J; fastest %.3e m/s; contacts %zu; bridges %zu..%zu; list builds %lld\n", fastest, out.contacts,
+                out.fewestBridges, out.mostBridges, out.rebuilds);
+    EXPECT_EQ(out.kinetic.front(), 0.0) << name;
+    EXPECT_GT(out.kinetic.back(), 0.0) << name;
+    EXPECT_GT(out.kinetic.back(), out.kinetic[out.kinetic.size() / 2]) << name << ": still growing";
+    EXPECT_GT(out.contacts, static_cast<std::size_t>(mobile / 2)) << name;
+    if (wet) {
+        EXPECT_GT(out.fewestBridges, 0u) << name;
+    } else {
+        EXPECT_EQ(out.mostBridges, 0u) << name;
+    }
+}
+
+TEST(ChuteStart, DryScene) {
+    static_assert(!contact::DryContact::hasCohesion, "the dry run's law has no bridges");
+    checkChute<contact::DryContact>("dry", false);
+}
+
+TEST(ChuteStart, WetScene) {
+    static_assert(contact::WetContact::hasCohesion && contact::WetContact::hasViscous);
+    checkChute<contact::WetContact>("wet", true);
+}
+
+}  // namespace
