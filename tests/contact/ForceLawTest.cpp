@@ -359,7 +359,7 @@ TEST(ContactLaw, FrictionCapUsesTheRepulsiveForceOnly) {
     PairForce const f = law(geometryAt(-h, ri, ri), {0.0, Vector3d(0, 0.5, 0)}, state, 1.2e-7);
     EXPECT_LE(relativeError(f.contactForce, kn * h), tolerance);
     EXPECT_LE(relativeError(f.tangential.norm(), mu * kn * h), tolerance);
-    EXPECT_LE(relativeError(f.normal, kn * h - kappa * ri - viscousEq6(-h, ri, ri) * 0.0), tolerance);
+    EXPECT_LE(relativeError(f.normal, kn * h - kappa * ri), tolerance);  // no normal motion: no f_v
 }
 
 }  // namespace

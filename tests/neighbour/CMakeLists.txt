@@ -1,7 +1,5 @@
 # The neighbour list against a brute-force oracle, its pair state, and the pair loop's invariance
 # under reordering (architecture.md "Cabana / HOOMD tests").
 foreach(name VerletListTest ReorderInvarianceTest)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-    dem_add_test(neighbour ${name} dem::solver)
-  endif()
+  dem_add_test(neighbour ${name} dem::solver)
 endforeach()
