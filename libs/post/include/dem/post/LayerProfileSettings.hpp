@@ -1,0 +1,30 @@
+#pragma once
+/// \file LayerProfileSettings.hpp
+/// system/layerProfileDict (case-format.md): how the flow is cut into layers and where the
+/// solid-like / fluid-like boundary goes.
+///
+///     nLayers                20;       // equal layers from the top of the base to the free surface (>= 1)
+///     threshold              0.05;     // the paper's 5 % rule, in (0, 1)
+///     minVelocityDifference  0.01;     // the smallest layer-to-layer velocity step that can end
+///                                      //   the plug, in sqrt(g <d>) (>= 0; 0: the literal rule)
+///     base                   meanTop;  // meanTop | highestTop: the top of the base from the fixed grains
+
+#include "dem/caseio/Dictionary.hpp"
+#include "dem/post/FlowExtent.hpp"
+
+#include <iosfwd>
+
+namespace dem::post {
+
+struct LayerProfileSettings {
+    int nLayers = 20;
+    double threshold = 0.05;
+    double minVelocityDifference = 0.01;  ///< in units of sqrt(g <d>)
+    BaseSurface base = BaseSurface::meanTop;
+};
+
+/// Reads the dictionary (every key has the default above), with range checks (file:line), and
+/// warns on `log` about keywords it does not know.
+LayerProfileSettings readLayerProfileSettings(caseio::Dictionary const& dict, std::ostream& log);
+
+}  // namespace dem::post

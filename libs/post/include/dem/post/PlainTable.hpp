@@ -1,0 +1,26 @@
+#pragma once
+/// \file PlainTable.hpp
+/// Reading the plain-text tables of the post-processing outputs (case-format.md): a first line
+/// "# " followed by the column names, then rows of numbers (postProcessing/energy/energy.dat).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dem::post {
+
+struct PlainTable {
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+
+    /// The index of column `name`; InputError naming the table and its columns if absent.
+    std::size_t column(std::string const& name) const;
+    std::string name;  ///< for messages
+};
+
+/// Reads `file`; messages name it `displayName`. InputError for a missing file, a first line
+/// that is not "# names...", or a row whose numbers do not match the columns (file:line). A last
+/// row without its line end (a run killed while writing it) is dropped, as TableAppender does.
+PlainTable readPlainTable(std::filesystem::path const& file, std::string const& displayName);
+
+}  // namespace dem::post

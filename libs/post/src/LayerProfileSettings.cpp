@@ -1,0 +1,20 @@
+#include "dem/post/LayerProfileSettings.hpp"
+
+#include <ostream>
+
+namespace dem::post {
+
+using caseio::Range;
+
+LayerProfileSettings readLayerProfileSettings(caseio::Dictionary const& dict, std::ostream& log) {
+    LayerProfileSettings s;
+    s.nLayers = static_cast<int>(dict.integerOr("nLayers", s.nLayers, Range::closed(1, 100000)));
+    s.threshold = dict.scalarOr("threshold", s.threshold, Range::open(0.0, 1.0));
+    s.minVelocityDifference = dict.scalarOr("minVelocityDifference", s.minVelocityDifference, Range::nonNegative());
+    s.base = dict.choiceOr("base", "meanTop", {"meanTop", "highestTop"}) == "highestTop" ? BaseSurface::highestTop
+                                                                                           : BaseSurface::meanTop;
+    dict.warnUnknown(log);
+    return s;
+}
+
+}  // namespace dem::post
