@@ -1,14 +1,23 @@
 // packGenerator: the paper's sample preparation, part 1 (section 2.2): a polydisperse packing
-// compacted isotropically in a box. Not implemented yet (issue 4): it answers -help.
+// compacted isotropically in a box by six servo-controlled walls. See PackingRun.hpp.
 
-#include "dem/app/Placeholder.hpp"
+#include "dem/app/PackingRun.hpp"
+#include "dem/caseio/Arguments.hpp"
+#include "dem/caseio/GuardedMain.hpp"
+
+#include <iostream>
 
 int main(int argc, char* argv[]) {
-    return dem::app::placeholderMain(argc, argv,
-                                     {"packGenerator",
-                                      "Generates nGrains grains with diameters uniform by volume on [dMin, dMax] and "
-                                      "compacts them isotropically by six servo-controlled walls at confiningStress "
-                                      "(system/packGeneratorDict -> constant/packing/particles.vtp).",
-                                      false},
-                                     "issue 4");
+    return dem::caseio::guardedMain("packGenerator", [&] {
+        dem::caseio::CommandLine commandLine({"packGenerator",
+                                              "Generates nGrains grains with diameters uniform by volume on [dMin, dMax], "
+                                              "places them at random in a box and compacts them isotropically by six "
+                                              "servo-controlled walls at confiningStress, without gravity "
+                                              "(system/packGeneratorDict -> constant/packing/particles.vtp, packingReport).",
+                                              false});
+        commandLine.options().add_options()("overwrite", "replace an existing constant/packing")("quiet", "no progress lines");
+        if (!commandLine.parse(argc, argv, std::cout)) return 0;
+        dem::caseio::CaseDirectory const run(commandLine.caseDir());
+        return dem::app::runPackGenerator(run, std::cout, std::cerr, {commandLine.has("overwrite"), commandLine.has("quiet")});
+    });
 }

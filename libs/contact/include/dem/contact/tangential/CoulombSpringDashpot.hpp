@@ -33,7 +33,8 @@ struct CoulombSpringDashpot {
         double const magnitude2 = force.squaredNorm();
         if (magnitude2 > cap * cap) {
             force *= cap / std::sqrt(magnitude2);
-            spring = -(force + damping * tangentialVelocity) / stiffness;
+            if (stiffness > 0.0) spring = -(force + damping * tangentialVelocity) / stiffness;
+            else spring.setZero();  // a pure dashpot keeps no stretch
         }
         return force;
     }

@@ -1,0 +1,226 @@
+#include "dem/app/PackingRun.hpp"
+
+#include "dem/app/CaseSettings.hpp"
+#include "dem/app/ContactLawSelection.hpp"
+#include "dem/app/SceneIO.hpp"
+#include "dem/boundary/ServoWalls.hpp"
+#include "dem/caseio/AtomicFile.hpp"
+#include "dem/caseio/InputError.hpp"
+#include "dem/setup/GeometricCompaction.hpp"
+#include "dem/setup/RandomPlacement.hpp"
+#include "dem/setup/SizeDistribution.hpp"
+#include "dem/solver/TimeLoop.hpp"
+#include "dem/vtkio/ParticleFile.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <ostream>
+
+namespace dem::app {
+
+namespace fs = std::filesystem;
+using caseio::Dictionary;
+using caseio::InputError;
+using caseio::Range;
+
+namespace {
+
+struct PackingSettings {
+    Index grains = 0;
+    double dMin = 0.0, dMax = 0.0;
+    double confiningStress = 0.0;
+    std::uint64_t seed = 1;
+    double compactionFriction = 0.0;
+    Eigen::Vector3d boxShape{1.0, 1.0, 1.0};
+    double initialPackingFraction = 0.3;
+    double geometricPackingFraction = 0.0;  ///< 0: to jamming when frictionless, else 0.55
+    double deltaT = 1.2e-7;
+    double wallSpeed = 0.5;
+    double responseTime = 1e-4;
+    double stressTolerance = 0.02;
+    double kineticEnergyThreshold = 1e-5;
+    double checkInterval = 1e-4;
+    double maxTime = 0.2;
+    bool binary = true;
+};
+
+PackingSettings readPackingSettings(caseio::CaseDirectory const& run, std::ostream& log) {
+    Dictionary const d = run.systemDict("packGeneratorDict");
+    PackingSettings s;
+    s.grains = d.integer("nGrains", Range::closed(1, 5e7));
+    s.dMin = d.scalar("dMin", Range::positive());
+    s.dMax = d.scalar("dMax", Range::positive());
+    if (s.dMax < s.dMin) throw d.errorAt("dMax", "'dMax' must be >= 'dMin'");
+    s.confiningStress = d.scalar("confiningStress", Range::positive());
+    s.seed = static_cast<std::uint64_t>(d.integerOr("seed", 1, Range::nonNegative()));
+    s.compactionFriction = d.scalarOr("compactionFriction", 0.0, Range::nonNegative());
+    s.boxShape = d.vectorOr("boxShape", Eigen::Vector3d(1, 1, 1));
+    if (!(s.boxShape.minCoeff() > 0.0)) throw d.errorAt("boxShape", "'boxShape' needs three lengths > 0 (ratios x:y:z)");
+    s.initialPackingFraction = d.scalarOr("initialPackingFraction", 0.3, Range::open(0.0, 0.45));
+    s.geometricPackingFraction =
+        d.scalarOr("geometricPackingFraction", s.compactionFriction == 0.0 ? 0.7 : 0.55, Range::open(0.0, 0.75));
+    s.deltaT = d.scalarOr("deltaT", 1.2e-7, Range::positive());
+    s.wallSpeed = d.scalarOr("wallSpeed", 0.5, Range::positive());
+    s.responseTime = d.scalarOr("responseTime", 1e-4, Range::positive());
+    s.stressTolerance = d.scalarOr("stressTolerance", 0.02, Range::open(0.0, 1.0));
+    s.kineticEnergyThreshold = d.scalarOr("kineticEnergyThreshold", 1e-5, Range::positive());
+    s.checkInterval = d.scalarOr("checkInterval", 1e-4, Range::positive());
+    s.maxTime = d.scalarOr("maxTime", 0.2, Range::positive());
+    s.binary = d.choiceOr("writeFormat", "binary", {"binary", "ascii"}) == "binary";
+    d.warnUnknown(log);
+    return s;
+}
+
+}  // namespace
+
+int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, PackingOptions const& options) {
+    auto const wallStart = std::chrono::steady_clock::now();
+    PackingSettings const s = readPackingSettings(run, log);
+    GranularProperties granular = readGranularProperties(run, log);
+    fs::path const target = run.constantDir() / "packing";
+    if (fs::exists(target / "particles.vtp") && !options.overwrite) {
+        throw InputError("constant/packing/particles.vtp exists; run with -overwrite to replace it");
+    }
+
+    // Diameters, and a box of the requested shape at the initial packing fraction.
+    setup::Random random(s.seed);
+    auto const diameters = setup::volumeUniformDiameters(static_cast<std::size_t>(s.grains), s.dMin, s.dMax, random);
+    double solidVolume = 0.0;
+    for (double d : diameters) solidVolume += std::numbers::pi / 6.0 * d * d * d;
+    double const scale = std::cbrt(solidVolume / s.initialPackingFraction / s.boxShape.prod());
+    Eigen::Vector3d const lengths = scale * s.boxShape;
+    if (lengths.minCoeff() < 2.0 * s.dMax) {
+        throw InputError("system/packGeneratorDict: the box (" + std::to_string(lengths.minCoeff()) +
+                         " m at its narrowest) is narrower than two grains; raise nGrains or change boxShape");
+    }
+    log << "packGenerator: " << s.grains << " grains, d in [" << s.dMin << ", " << s.dMax << "] m uniform by volume, seed "
+        << s.seed << "; box " << lengths.transpose() << " m at packing fraction " << s.initialPackingFraction << "\n";
+
+    solver::Scene scene;
+    scene.particles = setup::randomPlacement(diameters, Eigen::Vector3d::Zero(), lengths, random);
+    scene.particles.setDensity(granular.density);
+    log << "Random placement done in "
+        << std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count() << " s\n";
+    Eigen::Vector3d boxUpper = lengths;
+    auto const geometric = setup::compactGeometrically(scene.particles, Eigen::Vector3d::Zero(), boxUpper, s.geometricPackingFraction);
+    {
+        char line[300];
+        std::snprintf(line, sizeof line,
+                      "Geometric compaction: packing fraction %.4f (%s) after %d inflations and %d projection sweeps, "
+                      "largest overlap %.2g d_min, in %.1f s\n",
+                      geometric.packingFraction, geometric.jammed ? "jammed" : "target reached", geometric.inflations,
+                      geometric.projections, geometric.largestOverlap,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count());
+        log << line << std::flush;
+    }
+
+    boundary::ServoWalls walls;
+    walls.lower.setZero();
+    walls.upper = boxUpper;
+    // A jammed geometric start is already dense: the walls go straight to their stiffness regime.
+    if (geometric.jammed) walls.holding = {true, true, true};
+    walls.stiffness = granular.normalStiffness;
+    walls.damping = granular.normalDamping;
+    walls.targetStress = s.confiningStress;
+    walls.maxSpeed = s.wallSpeed;
+    walls.responseTime = s.responseTime;
+
+    solver::RunControl rc;
+    rc.deltaT = s.deltaT;
+    rc.endStep = std::llround(s.maxTime / s.deltaT);
+    rc.energyEvery = std::max<Index>(1, std::llround(s.checkInterval / s.deltaT));
+    rc.skin = 0.1 * s.dMin;
+    rc.progressSeconds = options.quiet ? 1e300 : 5.0;
+
+    granular.friction = s.compactionFriction;  // the friction used while compacting
+    CapillaryProperties const dry;              // compaction is dry (no gravity, no bridges)
+    bool converged = false;
+    double simulated = 0.0;
+    Index steps = 0;
+    Eigen::Vector3d stress = Eigen::Vector3d::Zero();
+    double coordination = 0.0, packingFraction = 0.0, normalizedKE = 0.0;
+    Eigen::Vector3d lower, upper;
+    solver::Scene* const scenePtr = &scene;
+    try {
+        withContactLaw(granular, dry, [&](auto const& law) {
+            using Law = std::decay_t<decltype(law)>;
+            solver::TimeLoop<Law, boundary::ServoWalls> loop(law, rc, *scenePtr, walls);
+            auto const mobile = static_cast<double>(scenePtr->particles.mobileCount());
+            solver::Observers observers;
+            observers.stopWhen = [&](solver::EnergySample const& e) {
+                auto& w = loop.walls();
+                stress = w.meanStress();
+                w.resetAverages();
+                packingFraction = solidVolume / w.volume();
+                coordination = 2.0 * static_cast<double>(e.contacts) / mobile;
+                normalizedKE = e.normalizedKE;
+                bool const holding = w.holding[0] && w.holding[1] && w.holding[2];
+                double const error = (stress / s.confiningStress - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff();
+                converged = holding && error <= s.stressTolerance && e.normalizedKE <= s.kineticEnergyThreshold;
+                return converged;
+            };
+            observers.progress = [&](solver::Progress const& pr) {
+                char line[400];
+                std::snprintf(line, sizeof line,
+                              "compaction t = %.4g s  step %lld  phi %.4f  stress (%.4g %.4g %.4g) Pa  KE* %.3g  Z %.2f"
+                              "  wall %.0f s  %.3g particle-steps/s\n",
+                              pr.time, static_cast<long long>(pr.step), packingFraction, stress[0], stress[1], stress[2],
+                              normalizedKE, coordination, pr.wallSeconds, pr.particleStepsPerSecond);
+                log << line << std::flush;
+            };
+            loop.run(observers);
+            simulated = loop.time();
+            steps = loop.step();
+            lower = loop.walls().lower;
+            upper = loop.walls().upper;
+        });
+    } catch (solver::NumericalFailure const& failure) {
+        err << "packGenerator: " << failure.what() << "; nothing was written.\n";
+        return 3;
+    }
+    double const wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "Compaction %s after %.4g s (%lld steps): packing fraction %.4f, wall stresses (%.5g %.5g %.5g) Pa for "
+                  "%.5g Pa, coordination number %.3f, KE* %.3g; wall-clock %.1f s\n",
+                  converged ? "converged" : "stopped at maxTime (NOT converged)", simulated, static_cast<long long>(steps),
+                  packingFraction, stress[0], stress[1], stress[2], s.confiningStress, coordination, normalizedKE,
+                  wallSeconds);
+    log << line;
+    if (!converged) {
+        err << "packGenerator: the compaction did not converge within maxTime " << s.maxTime
+            << " s; raise maxTime or stressTolerance in system/packGeneratorDict; nothing was written.\n";
+        return 3;
+    }
+
+    // Write constant/packing whole or not at all.
+    fs::create_directories(run.constantDir());
+    caseio::AtomicDirectory folder(target);
+    auto& p = scene.particles;
+    vtkio::FrameInfo info;
+    vtkio::writeParticles(folder.staging() / "particles.vtp", p, info,
+                          s.binary ? vtkio::WriteFormat::binary : vtkio::WriteFormat::ascii);
+    Dictionary report("constant/packing/packingReport");
+    report.set("nGrains", static_cast<std::int64_t>(p.size()));
+    report.set("seed", static_cast<std::int64_t>(s.seed));
+    report.set("packingFraction", packingFraction);
+    report.set("wallStress", Eigen::Vector3d(stress));
+    report.set("confiningStress", s.confiningStress);
+    report.set("coordinationNumber", coordination);
+    report.set("compactionFriction", s.compactionFriction);
+    report.set("boxMin", Eigen::Vector3d(lower));
+    report.set("boxMax", Eigen::Vector3d(upper));
+    report.set("meanDiameter", meanDiameter(p));
+    report.set("simulatedTime", simulated);
+    report.set("steps", static_cast<std::int64_t>(steps));
+    report.set("wallClockTime", wallSeconds);
+    report.write(folder.staging() / "packingReport", "packingReport", "constant/packing");
+    folder.commit();
+    log << "Wrote constant/packing/particles.vtp and constant/packing/packingReport\n";
+    return 0;
+}
+
+}  // namespace dem::app

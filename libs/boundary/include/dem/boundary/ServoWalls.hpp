@@ -1,0 +1,120 @@
+#pragma once
+/// \file ServoWalls.hpp
+/// Six frictionless planar walls around the grains, moved by a servo-control that holds the mean
+/// normal stress on each pair of opposite walls at a target: the isotropic compaction of the
+/// paper's section 2.2. A grain-wall contact is the normal spring-dashpot of the grains,
+///   f = max(0, k_n h - gamma_n dg/dt),  h = overlap with the wall plane, m_eff = m  [N].
+///
+/// The servo has two regimes per axis. While loose (the stress, averaged over the response time T
+/// so that single collisions do not count, has not yet reached the target), both walls of the axis
+/// move inwards at maxSpeed (1 - <sigma>/sigma_target). Once it has, the walls correct the stress
+/// error with the stiffness of their contacts:
+///   u = (sigma_target - sigma) A / (N k_n T),  |u| <= maxSpeed,
+/// with A the wall area, N the number of grains touching the two walls (half their sum) and T the
+/// response time: a stiff, jammed packing is approached without overshooting.
+
+#include "dem/core/ParticleArrays.hpp"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace dem::boundary {
+
+struct ServoWalls {
+    static constexpr bool active = true;
+
+    Eigen::Vector3d lower = Eigen::Vector3d::Zero();  ///< positions of the walls x-, y-, z- [m]
+    Eigen::Vector3d upper = Eigen::Vector3d::Zero();  ///< positions of the walls x+, y+, z+ [m]
+    double stiffness = 0.0;      ///< k_n [N/m]
+    double damping = 0.0;        ///< gamma_n [N s/m]
+    double targetStress = 0.0;   ///< [Pa]
+    double maxSpeed = 0.0;       ///< [m/s]
+    double responseTime = 0.0;   ///< T [s]
+
+    std::array<bool, 3> holding{};         ///< the axis has reached its target once
+    Eigen::Vector3d smoothedStress = Eigen::Vector3d::Zero();  ///< stress averaged over T [Pa]
+    Eigen::Vector3d speed = Eigen::Vector3d::Zero();  ///< inward speed of each axis' walls [m/s]
+    std::array<double, 6> wallForce{};     ///< this step: x-, x+, y-, y+, z-, z+ [N]
+    std::array<int, 6> wallContacts{};     ///< this step
+    // Sums since resetAverages(), for stresses averaged over a window.
+    Eigen::Vector3d stressSum = Eigen::Vector3d::Zero();
+    long long samples = 0;
+
+    Eigen::Vector3d lengths() const { return upper - lower; }
+    double volume() const { return lengths().prod(); }
+
+    double area(int axis) const {
+        Eigen::Vector3d const l = lengths();
+        return l.prod() / l[axis];
+    }
+
+    /// The mean normal stress on the two walls of an axis this step [Pa].
+    double stress(int axis) const {
+        return 0.5 * (wallForce[2 * axis] + wallForce[2 * axis + 1]) / area(axis);
+    }
+
+    Eigen::Vector3d meanStress() const {
+        return samples > 0 ? Eigen::Vector3d(stressSum / static_cast<double>(samples)) : Eigen::Vector3d::Zero();
+    }
+
+    void resetAverages() {
+        stressSum.setZero();
+        samples = 0;
+    }
+
+    /// Add the wall forces to the mobile grains; velocity is the damping velocity of the step.
+    void apply(ParticleArrays& p, Eigen::Matrix3Xd const& velocity, double /*dt*/) {
+        wallForce.fill(0.0);
+        wallContacts.fill(0);
+        for (Index i = 0; i < p.size(); ++i) {
+            if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
+            double const r = p.radius[i];
+            for (int a = 0; a < 3; ++a) {
+                double const x = p.position(a, i);
+                double const v = velocity(a, i);
+                double const gapLower = x - r - lower[a];  // d(gap)/dt = v - speed
+                if (gapLower < 0.0) {
+                    double const f = std::max(0.0, -stiffness * gapLower - damping * (v - speed[a]));
+                    p.force(a, i) += f;
+                    wallForce[static_cast<std::size_t>(2 * a)] += f;
+                    ++wallContacts[static_cast<std::size_t>(2 * a)];
+                }
+                double const gapUpper = upper[a] - x - r;  // d(gap)/dt = -speed - v
+                if (gapUpper < 0.0) {
+                    double const f = std::max(0.0, -stiffness * gapUpper - damping * (-speed[a] - v));
+                    p.force(a, i) -= f;
+                    wallForce[static_cast<std::size_t>(2 * a + 1)] += f;
+                    ++wallContacts[static_cast<std::size_t>(2 * a + 1)];
+                }
+            }
+        }
+        for (int a = 0; a < 3; ++a) stressSum[a] += stress(a);
+        ++samples;
+    }
+
+    /// The servo: set each axis' wall speed from its stress and move the walls by it.
+    void move(double dt) {
+        double const weight = std::min(1.0, dt / responseTime);
+        for (int a = 0; a < 3; ++a) {
+            double const sigma = stress(a);
+            smoothedStress[a] += weight * (sigma - smoothedStress[a]);
+            if (!holding[static_cast<std::size_t>(a)] && smoothedStress[a] >= targetStress) holding[static_cast<std::size_t>(a)] = true;
+            double u = 0.0;
+            if (!holding[static_cast<std::size_t>(a)]) {
+                u = maxSpeed * std::clamp(1.0 - smoothedStress[a] / targetStress, 0.0, 1.0);
+            } else {
+                double const touching =
+                    std::max(1.0, 0.5 * (wallContacts[static_cast<std::size_t>(2 * a)] + wallContacts[static_cast<std::size_t>(2 * a + 1)]));
+                u = std::clamp((targetStress - sigma) * area(a) / (touching * stiffness * responseTime), -maxSpeed, maxSpeed);
+            }
+            speed[a] = u;
+            lower[a] += u * dt;
+            upper[a] -= u * dt;
+        }
+    }
+};
+
+}  // namespace dem::boundary

@@ -1,0 +1,127 @@
+#include "dem/setup/GeometricCompaction.hpp"
+
+#include "dem/core/Box.hpp"
+#include "dem/neighbour/VerletList.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace dem::setup {
+
+namespace {
+
+/// One Jacobi sweep: every overlapping pair is pushed apart along its normal, each grain by its
+/// partner's share of the overlap (r_j / (r_i + r_j): big grains move less), every grain out of
+/// the walls. Returns the largest overlap before the sweep [m].
+double projectionSweep(ParticleArrays& p, neighbour::VerletList const& list, Eigen::VectorXd const& radius,
+                       Eigen::Vector3d const& lower, Eigen::Vector3d const& upper, Eigen::Matrix3Xd& shift) {
+    shift.setZero();
+    double worst = 0.0;
+    auto const& offsets = list.offsets();
+    auto const& partners = list.neighbours();
+    for (Index i = 0; i < p.size(); ++i) {
+        for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
+            Index const j = partners[static_cast<std::size_t>(k)];
+            Eigen::Vector3d const d = p.position.col(i) - p.position.col(j);
+            double const touching = radius[i] + radius[j];
+            double const dist2 = d.squaredNorm();
+            if (dist2 >= touching * touching) continue;
+            double const dist = std::sqrt(dist2);
+            double const overlap = touching - dist;
+            worst = std::max(worst, overlap);
+            Eigen::Vector3d const n = dist > 0.0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitZ();
+            shift.col(i) += (radius[j] / touching * overlap) * n;
+            shift.col(j) -= (radius[i] / touching * overlap) * n;
+        }
+        for (int a = 0; a < 3; ++a) {
+            double const below = lower[a] + radius[i] - (p.position(a, i) + shift(a, i));
+            double const above = p.position(a, i) + shift(a, i) + radius[i] - upper[a];
+            if (below > 0.0) {
+                shift(a, i) += below;
+                worst = std::max(worst, below);
+            }
+            if (above > 0.0) {
+                shift(a, i) -= above;
+                worst = std::max(worst, above);
+            }
+        }
+    }
+    p.position += shift;
+    return worst;
+}
+
+}  // namespace
+
+GeometricCompactionResult compactGeometrically(ParticleArrays& p, Eigen::Vector3d const& lower, Eigen::Vector3d& upper,
+                                               double targetFraction, double overlapTolerance) {
+    GeometricCompactionResult result;
+    if (p.empty()) return result;
+    double solid = 0.0;
+    for (Index i = 0; i < p.size(); ++i) solid += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
+    double const volume = (upper - lower).prod();
+    double const dMin = 2.0 * p.radius.minCoeff();
+    double const tolerance = overlapTolerance * dMin;
+    Box const open{};
+
+    // Inflate by `scale` (radii x scale inside the fixed box), relax, accept or back off.
+    double scale = 1.0;
+    double growth = 0.02;
+    Eigen::VectorXd radius = p.radius;
+    Eigen::Matrix3Xd shift(3, p.size());
+    neighbour::VerletList list(0.0, 0.1 * dMin);
+    int const maxSweeps = 300;
+    while (growth > 1e-5) {
+        double const trial = scale * (1.0 + growth);
+        if (solid * trial * trial * trial / volume > targetFraction) {
+            growth *= 0.5;
+            if (solid * scale * scale * scale / volume >= targetFraction * (1.0 - 1e-4)) break;
+            continue;
+        }
+        Eigen::Matrix3Xd const saved = p.position;
+        radius = trial * p.radius;
+        ParticleArrays inflated = p;
+        inflated.radius = radius;
+        bool relaxed = false;
+        list.build(inflated, open);  // the radii changed: a fresh list for them
+        for (int sweep = 0; sweep < maxSweeps; ++sweep) {
+            if (list.needsRebuild(inflated, open)) list.build(inflated, open);
+            double const worst = projectionSweep(inflated, list, radius, lower, upper, shift);
+            ++result.projections;
+            if (worst <= tolerance) {
+                relaxed = true;
+                break;
+            }
+        }
+        if (relaxed) {
+            p.position = inflated.position;
+            scale = trial;
+            ++result.inflations;
+            growth = std::min(0.02, growth * 1.5);
+        } else {
+            p.position = saved;
+            list = neighbour::VerletList(0.0, 0.1 * dMin);
+            growth *= 0.5;
+            result.jammed = true;
+        }
+    }
+    // Scale back about `lower`: true radii in a box smaller by 1/scale.
+    for (Index i = 0; i < p.size(); ++i) p.position.col(i) = lower + (p.position.col(i) - lower) / scale;
+    upper = lower + (upper - lower) / scale;
+    result.packingFraction = solid / (upper - lower).prod();
+    // Largest remaining overlap with the true radii.
+    list = neighbour::VerletList(0.0, 0.1 * dMin);
+    list.build(p, open);
+    double worst = 0.0;
+    auto const& offsets = list.offsets();
+    for (Index i = 0; i < p.size(); ++i) {
+        for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
+            Index const j = list.neighbours()[static_cast<std::size_t>(k)];
+            worst = std::max(worst, p.radius[i] + p.radius[j] - (p.position.col(i) - p.position.col(j)).norm());
+        }
+    }
+    result.largestOverlap = worst / dMin;
+    return result;
+}
+
+}  // namespace dem::setup
