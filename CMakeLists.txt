@@ -12,6 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DEM_BUILD_BENCHMARKS "Build the benchmarks (benchmarks/, not run by ctest)" ON)
 option(DEM_NATIVE "Tune for the build machine (-march=native)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -28,6 +29,9 @@ set(DEM_BIN_DIR ${CMAKE_SOURCE_DIR}/bin)
 
 add_subdirectory(libs)
 add_subdirectory(applications)
+if(DEM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 
 if(DEM_BUILD_TESTS)
   enable_testing()

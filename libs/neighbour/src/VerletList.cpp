@@ -104,6 +104,11 @@ bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
     return false;
 }
 
+std::size_t VerletList::workspaceBytes() const {
+    return static_cast<std::size_t>(referencePosition_.size()) * sizeof(double) + builtIds_.capacity() * sizeof(GrainId) +
+           cells_.bytes();
+}
+
 std::size_t VerletList::contactCount() const {
     std::size_t n = 0;
     for (auto const& s : states_) n += s.contact;

@@ -25,6 +25,9 @@ public:
     std::vector<std::int32_t> const& cellGrains() const { return grains_; }
     int cellOf(Index i) const { return cell_[static_cast<std::size_t>(i)]; }
 
+    /// Bytes held (for the benchmarks' memory per grain).
+    std::size_t bytes() const { return (start_.capacity() + grains_.capacity() + cell_.capacity()) * sizeof(std::int32_t); }
+
     /// The distinct cells adjacent to cell c (itself included), periodic images wrapped; at most 27.
     int neighbourCells(int c, std::array<int, 27>& out) const;
 

@@ -61,6 +61,9 @@ public:
     std::size_t pairCount() const { return neighbours_.size(); }
     long long buildCount() const { return builds_; }
 
+    /// Bytes held besides the rows and states (reference positions, ids, cells), for the benchmarks.
+    std::size_t workspaceBytes() const;
+
     /// Counts of pairs in contact and joined by a bridge, from the states.
     std::size_t contactCount() const;
     std::size_t bridgeCount() const;

@@ -126,6 +126,14 @@ public:
     double meanMass() const { return meanMass_; }
     double meanDiameter() const { return meanDiameter_; }
 
+    /// Bytes of the loop's own work arrays and the list's (not the particle arrays, not the rows
+    /// and states), for the benchmarks' memory per grain.
+    std::size_t workspaceBytes() const {
+        return static_cast<std::size_t>(contactForce_.size() + dampingVelocity_.size() + dampingAngularVelocity_.size()) *
+                   sizeof(double) +
+               list_.workspaceBytes();
+    }
+
     /// One step: the named phases, with per-pair forces kept when `record` is given.
     void advance(neighbour::PairForceRecord* record = nullptr) {
         auto& p = scene_.particles;

@@ -1,0 +1,13 @@
+# Benchmarks: built with the project, run by hand (never in ctest). See etc/benchmark/.
+find_package(benchmark REQUIRED)
+
+add_executable(sceneBenchmark SceneBenchmark.cpp)
+target_link_libraries(sceneBenchmark PRIVATE dem::solver)
+
+add_executable(microBenchmarks MicroBenchmarks.cpp)
+target_link_libraries(microBenchmarks PRIVATE dem::solver benchmark::benchmark)
+
+if(TARGET OpenMP::OpenMP_CXX)
+  target_link_libraries(sceneBenchmark PRIVATE OpenMP::OpenMP_CXX)
+  target_link_libraries(microBenchmarks PRIVATE OpenMP::OpenMP_CXX)
+endif()

@@ -1,0 +1,113 @@
+// Micro-benchmarks (Google Benchmark) of the step's kernels on a developed chute of 4,000 mobile
+// grains (ChuteScene.hpp): the dry and the wet pair kernel, the neighbour rebuild, the
+// integrator, and one whole step. Items per second are listed pairs (kernels, rebuild) or grains
+// (integrator, step). Not a test: run by hand, e.g.
+//   build/benchmarks/microBenchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only
+
+#include "ChuteScene.hpp"
+
+#include "dem/contact/Laws.hpp"
+#include "dem/neighbour/PairLoop.hpp"
+#include "dem/solver/TimeLoop.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace dem;
+
+/// A chute developed for 1000 steps under `Law`, with its pair history in scene.history.
+template <class Law>
+solver::Scene const& developed() {
+    static solver::Scene const scene = [] {
+        bench::ChuteSpec spec;
+        spec.mobile = 4000;
+        spec.baseCells = 12;
+        spec.period = 28.6e-3 * 12.0 / 25.0;
+        solver::Scene s = bench::chuteScene(spec);
+        solver::RunControl c;
+        c.deltaT = bench::dt;
+        c.skin = bench::skin;
+        c.endStep = 1000;
+        solver::TimeLoop<Law> loop(bench::paperLaw<Law>(), c, s);
+        while (loop.step() < c.endStep) loop.advance();
+        s.history = neighbour::activePairs(loop.neighbours(), s.particles, nullptr);
+        s.hasForces = false;
+        return s;
+    }();
+    return scene;
+}
+
+template <class Law>
+void pairKernel(benchmark::State& state) {
+    solver::Scene s = developed<Law>();
+    Law const law = bench::paperLaw<Law>();
+    neighbour::VerletList list(law.reach(), bench::skin);
+    list.seedHistory(s.history);
+    list.build(s.particles, s.box);
+    auto& p = s.particles;
+    Eigen::Matrix3Xd const v = p.velocity, w = p.angularVelocity;
+    for (auto _ : state) {
+        p.clearForces();
+        auto stats = neighbour::computePairForces(law, list, p, s.box, v, w, bench::dt);
+        benchmark::DoNotOptimize(stats);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long long>(list.pairCount()));
+    state.counters["pairs/grain"] = static_cast<double>(list.pairCount()) / static_cast<double>(p.mobileCount());
+    state.counters["contacts"] = static_cast<double>(list.contactCount());
+}
+
+void rebuild(benchmark::State& state) {
+    solver::Scene s = developed<contact::WetContact>();
+    auto const law = bench::paperLaw<contact::WetContact>();
+    neighbour::VerletList list(law.reach(), bench::skin);
+    list.seedHistory(s.history);
+    list.build(s.particles, s.box);
+    for (auto _ : state) {
+        list.build(s.particles, s.box);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long long>(list.pairCount()));
+}
+
+void integrator(benchmark::State& state) {
+    solver::Scene s = developed<contact::DryContact>();
+    auto& p = s.particles;
+    p.force.setRandom();
+    p.torque.setRandom();
+    p.force *= 1e-6;
+    p.torque *= 1e-12;
+    integrate::VelocityVerlet vv;
+    Eigen::Matrix3Xd v, w;
+    for (auto _ : state) {
+        vv.firstHalf(p, 1e-12);
+        vv.dampingVelocities(p, 1e-12, v, w);
+        vv.secondHalf(p, 1e-12);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * p.size());
+}
+
+template <class Law>
+void wholeStep(benchmark::State& state) {
+    solver::Scene s = developed<Law>();
+    solver::RunControl c;
+    c.deltaT = bench::dt;
+    c.skin = bench::skin;
+    c.endStep = 1 << 30;
+    solver::TimeLoop<Law> loop(bench::paperLaw<Law>(), c, s);
+    for (auto _ : state) loop.advance();
+    state.SetItemsProcessed(state.iterations() * s.particles.mobileCount());
+}
+
+}  // namespace
+
+BENCHMARK(pairKernel<dem::contact::DryContact>)->Name("pairKernel/dry")->Unit(benchmark::kMicrosecond);
+BENCHMARK(pairKernel<dem::contact::WetContact>)->Name("pairKernel/wet")->Unit(benchmark::kMicrosecond);
+BENCHMARK(rebuild)->Name("neighbourRebuild/wet")->Unit(benchmark::kMicrosecond);
+BENCHMARK(integrator)->Name("integrator")->Unit(benchmark::kMicrosecond);
+BENCHMARK(wholeStep<dem::contact::DryContact>)->Name("step/dry")->Unit(benchmark::kMicrosecond);
+BENCHMARK(wholeStep<dem::contact::WetContact>)->Name("step/wet")->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
