@@ -37,10 +37,12 @@ struct PackingSettings {
     Eigen::Vector3d boxShape{1.0, 1.0, 1.0};
     double initialPackingFraction = 0.3;
     double geometricPackingFraction = 0.0;  ///< 0: to jamming when frictionless, else 0.55
+    double geometricTolerance = 5e-4;       ///< largest overlap over d_min after each projection
     double deltaT = 1.2e-7;
     double wallSpeed = 0.5;
-    double responseTime = 1e-4;
-    double stressTolerance = 0.02;
+    double responseTime = 2e-5;
+    double dragTime = 0.0;
+    double stressTolerance = 0.05;
     double kineticEnergyThreshold = 1e-5;
     double checkInterval = 1e-4;
     double maxTime = 0.2;
@@ -62,10 +64,12 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, std::ostre
     s.initialPackingFraction = d.scalarOr("initialPackingFraction", 0.3, Range::open(0.0, 0.45));
     s.geometricPackingFraction =
         d.scalarOr("geometricPackingFraction", s.compactionFriction == 0.0 ? 0.7 : 0.55, Range::open(0.0, 0.75));
+    s.geometricTolerance = d.scalarOr("geometricTolerance", 5e-4, Range::open(0.0, 0.1));
     s.deltaT = d.scalarOr("deltaT", 1.2e-7, Range::positive());
     s.wallSpeed = d.scalarOr("wallSpeed", 0.5, Range::positive());
-    s.responseTime = d.scalarOr("responseTime", 1e-4, Range::positive());
-    s.stressTolerance = d.scalarOr("stressTolerance", 0.02, Range::open(0.0, 1.0));
+    s.responseTime = d.scalarOr("responseTime", 2e-5, Range::positive());
+    s.dragTime = d.scalarOr("dragTime", 0.0, Range::nonNegative());
+    s.stressTolerance = d.scalarOr("stressTolerance", 0.05, Range::open(0.0, 1.0));
     s.kineticEnergyThreshold = d.scalarOr("kineticEnergyThreshold", 1e-5, Range::positive());
     s.checkInterval = d.scalarOr("checkInterval", 1e-4, Range::positive());
     s.maxTime = d.scalarOr("maxTime", 0.2, Range::positive());
@@ -105,7 +109,8 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     log << "Random placement done in "
         << std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count() << " s\n";
     Eigen::Vector3d boxUpper = lengths;
-    auto const geometric = setup::compactGeometrically(scene.particles, Eigen::Vector3d::Zero(), boxUpper, s.geometricPackingFraction);
+    auto const geometric = setup::compactGeometrically(scene.particles, Eigen::Vector3d::Zero(), boxUpper,
+                                                       s.geometricPackingFraction, s.geometricTolerance);
     {
         char line[300];
         std::snprintf(line, sizeof line,
@@ -127,6 +132,7 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     walls.targetStress = s.confiningStress;
     walls.maxSpeed = s.wallSpeed;
     walls.responseTime = s.responseTime;
+    walls.dragTime = s.dragTime;
 
     solver::RunControl rc;
     rc.deltaT = s.deltaT;

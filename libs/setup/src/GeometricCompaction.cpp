@@ -11,12 +11,11 @@ namespace dem::setup {
 
 namespace {
 
-/// One Jacobi sweep: every overlapping pair is pushed apart along its normal, each grain by its
-/// partner's share of the overlap (r_j / (r_i + r_j): big grains move less), every grain out of
-/// the walls. Returns the largest overlap before the sweep [m].
+/// One Gauss-Seidel sweep: every overlapping pair is pushed apart along its normal at once, each
+/// grain by its partner's share of the overlap (r_j / (r_i + r_j): big grains move less), and
+/// every grain out of the walls. Returns the largest overlap met during the sweep [m].
 double projectionSweep(ParticleArrays& p, neighbour::VerletList const& list, Eigen::VectorXd const& radius,
-                       Eigen::Vector3d const& lower, Eigen::Vector3d const& upper, Eigen::Matrix3Xd& shift) {
-    shift.setZero();
+                       Eigen::Vector3d const& lower, Eigen::Vector3d const& upper) {
     double worst = 0.0;
     auto const& offsets = list.offsets();
     auto const& partners = list.neighbours();
@@ -31,23 +30,19 @@ double projectionSweep(ParticleArrays& p, neighbour::VerletList const& list, Eig
             double const overlap = touching - dist;
             worst = std::max(worst, overlap);
             Eigen::Vector3d const n = dist > 0.0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitZ();
-            shift.col(i) += (radius[j] / touching * overlap) * n;
-            shift.col(j) -= (radius[i] / touching * overlap) * n;
-        }
-        for (int a = 0; a < 3; ++a) {
-            double const below = lower[a] + radius[i] - (p.position(a, i) + shift(a, i));
-            double const above = p.position(a, i) + shift(a, i) + radius[i] - upper[a];
-            if (below > 0.0) {
-                shift(a, i) += below;
-                worst = std::max(worst, below);
-            }
-            if (above > 0.0) {
-                shift(a, i) -= above;
-                worst = std::max(worst, above);
-            }
+            p.position.col(i) += (radius[j] / touching * overlap) * n;
+            p.position.col(j) -= (radius[i] / touching * overlap) * n;
         }
     }
-    p.position += shift;
+    for (Index i = 0; i < p.size(); ++i) {
+        for (int a = 0; a < 3; ++a) {
+            double const below = lower[a] + radius[i] - p.position(a, i);
+            double const above = p.position(a, i) + radius[i] - upper[a];
+            if (below > 0.0) p.position(a, i) += below;
+            if (above > 0.0) p.position(a, i) -= above;
+            worst = std::max({worst, below, above});
+        }
+    }
     return worst;
 }
 
@@ -68,9 +63,8 @@ GeometricCompactionResult compactGeometrically(ParticleArrays& p, Eigen::Vector3
     double scale = 1.0;
     double growth = 0.02;
     Eigen::VectorXd radius = p.radius;
-    Eigen::Matrix3Xd shift(3, p.size());
     neighbour::VerletList list(0.0, 0.1 * dMin);
-    int const maxSweeps = 300;
+    int const maxSweeps = 400;
     while (growth > 1e-5) {
         double const trial = scale * (1.0 + growth);
         if (solid * trial * trial * trial / volume > targetFraction) {
@@ -86,7 +80,7 @@ GeometricCompactionResult compactGeometrically(ParticleArrays& p, Eigen::Vector3
         list.build(inflated, open);  // the radii changed: a fresh list for them
         for (int sweep = 0; sweep < maxSweeps; ++sweep) {
             if (list.needsRebuild(inflated, open)) list.build(inflated, open);
-            double const worst = projectionSweep(inflated, list, radius, lower, upper, shift);
+            double const worst = projectionSweep(inflated, list, radius, lower, upper);
             ++result.projections;
             if (worst <= tolerance) {
                 relaxed = true;

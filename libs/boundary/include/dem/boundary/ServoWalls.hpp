@@ -5,13 +5,13 @@
 /// paper's section 2.2. A grain-wall contact is the normal spring-dashpot of the grains,
 ///   f = max(0, k_n h - gamma_n dg/dt),  h = overlap with the wall plane, m_eff = m  [N].
 ///
-/// The servo has two regimes per axis. While loose (the stress, averaged over the response time T
-/// so that single collisions do not count, has not yet reached the target), both walls of the axis
-/// move inwards at maxSpeed (1 - <sigma>/sigma_target). Once it has, the walls correct the stress
-/// error with the stiffness of their contacts:
-///   u = (sigma_target - sigma) A / (N k_n T),  |u| <= maxSpeed,
-/// with A the wall area, N the number of grains touching the two walls (half their sum) and T the
-/// response time: a stiff, jammed packing is approached without overshooting.
+/// The servo corrects the error of the stress <sigma>, averaged over the response time T so that
+/// single collisions do not count, with the stiffness of the wall's contacts:
+///   u = (sigma_target - <sigma>) A / (N k_n T'),  T' = T clamp(<sigma>/sigma_target, 0.01, 1),
+///   |u| <= maxSpeed,
+/// with A the wall area and N the number of grains touching the two walls (half their sum): a
+/// stiff, jammed packing is approached without overshooting, and a loose one (low stress, short T')
+/// is compressed at up to maxSpeed.
 
 #include "dem/core/ParticleArrays.hpp"
 
@@ -33,6 +33,10 @@ struct ServoWalls {
     double targetStress = 0.0;   ///< [Pa]
     double maxSpeed = 0.0;       ///< [m/s]
     double responseTime = 0.0;   ///< T [s]
+    /// Background drag of the preparation, F = -m v / dragTime on every mobile grain (0: none). A
+    /// numerical aid that drains the kinetic energy the moving walls inject, so that the packing
+    /// reaches its static state sooner; a static packing does not depend on it.
+    double dragTime = 0.0;       ///< [s]
 
     std::array<bool, 3> holding{};         ///< the axis has reached its target once
     Eigen::Vector3d smoothedStress = Eigen::Vector3d::Zero();  ///< stress averaged over T [Pa]
@@ -71,6 +75,7 @@ struct ServoWalls {
         wallContacts.fill(0);
         for (Index i = 0; i < p.size(); ++i) {
             if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
+            if (dragTime > 0.0) p.force.col(i) -= (p.mass[i] / dragTime) * velocity.col(i);
             double const r = p.radius[i];
             for (int a = 0; a < 3; ++a) {
                 double const x = p.position(a, i);
@@ -102,14 +107,12 @@ struct ServoWalls {
             double const sigma = stress(a);
             smoothedStress[a] += weight * (sigma - smoothedStress[a]);
             if (!holding[static_cast<std::size_t>(a)] && smoothedStress[a] >= targetStress) holding[static_cast<std::size_t>(a)] = true;
-            double u = 0.0;
-            if (!holding[static_cast<std::size_t>(a)]) {
-                u = maxSpeed * std::clamp(1.0 - smoothedStress[a] / targetStress, 0.0, 1.0);
-            } else {
-                double const touching =
-                    std::max(1.0, 0.5 * (wallContacts[static_cast<std::size_t>(2 * a)] + wallContacts[static_cast<std::size_t>(2 * a + 1)]));
-                u = std::clamp((targetStress - sigma) * area(a) / (touching * stiffness * responseTime), -maxSpeed, maxSpeed);
-            }
+            double const touching =
+                std::max(1.0, 0.5 * (wallContacts[static_cast<std::size_t>(2 * a)] + wallContacts[static_cast<std::size_t>(2 * a + 1)]));
+            // A loose packing (low stress) is far from jamming: the response time shrinks with the stress.
+            double const response = responseTime * std::clamp(smoothedStress[a] / targetStress, 0.01, 1.0);
+            double const u = std::clamp((targetStress - smoothedStress[a]) * area(a) / (touching * stiffness * response),
+                                        -maxSpeed, maxSpeed);
             speed[a] = u;
             lower[a] += u * dt;
             upper[a] -= u * dt;

@@ -1,0 +1,2 @@
+dem_add_test(setup SizeDistributionTest dem::setup)
+dem_add_test(setup PlacementTest dem::setup)
