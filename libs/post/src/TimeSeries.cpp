@@ -7,7 +7,7 @@ namespace dem::post {
 
 std::vector<std::string> boundarySeriesColumns() {
     return {"time",          "baseZ",         "surfaceZ",           "flowHeight",  "boundaryZ",
-            "boundaryHeightByD", "solidFraction", "surfaceVelocityNorm", "normalizedKE"};
+            "boundaryHeightByD", "solidFraction", "surfaceVelocityNorm", "normalizedKE", "flowHeightByD"};
 }
 
 std::vector<double> boundarySeriesRow(FrameProfile const& f) {
@@ -19,7 +19,8 @@ std::vector<double> boundarySeriesRow(FrameProfile const& f) {
             (f.regions.boundaryZ - f.extent.baseZ) / f.means.meanDiameter,
             f.regions.solidFraction,
             f.surfaceVelocityNorm(),
-            f.normalizedKE};
+            f.normalizedKE,
+            f.extent.height() / f.means.meanDiameter};
 }
 
 std::vector<std::string> kineticEnergyColumns() { return {"time", "normalizedKE", "kineticEnergy"}; }

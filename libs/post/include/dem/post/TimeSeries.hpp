@@ -5,8 +5,8 @@
 ///
 /// `boundary.dat`, one row per time folder, columns
 ///     time baseZ surfaceZ flowHeight boundaryZ boundaryHeightByD solidFraction
-///     surfaceVelocityNorm normalizedKE
-/// (normalizedKE of the frame itself: <m v^2/2> / (<m> g <d>/2) over its mobile grains).
+///     surfaceVelocityNorm normalizedKE flowHeightByD
+/// (heights ...Z in case coordinates [m], ...ByD above the top of the base over <d>; normalizedKE of the frame itself: <m v^2/2> / (<m> g <d>/2) over its mobile grains).
 ///
 /// `kineticEnergy.dat`: the rows of postProcessing/energy/energy.dat within the selected times,
 /// columns `time normalizedKE kineticEnergy`.
