@@ -68,6 +68,9 @@ TEST(FlowExtent, AFewGrainsBouncingAboveDoNotMoveTheSurface) {
     }
     p.setDensity(2600.0);
     EXPECT_NEAR(findFlowExtent(p, area, d).surfaceZ, before, 1e-9 * d);
+    // One grain escaped a kilometre up (a blown-up run) changes nothing and costs nothing.
+    p.position(2, old) = 1000.0;
+    EXPECT_NEAR(findFlowExtent(p, area, d).surfaceZ, before, 1e-9 * d);
 }
 
 TEST(FlowExtent, ThePeriodicCellIsTheCrossSection) {
