@@ -10,6 +10,8 @@
 #include "dem/post/PlainTable.hpp"
 
 #include <cmath>
+#include <map>
+#include <stdexcept>
 
 namespace {
 
