@@ -1,7 +1,8 @@
 dem_add_test(applications WetFlowSolverTest dem::application)
 dem_add_test(applications HelpTest dem::application)
+dem_add_test(applications SamplePreparationTest dem::application)
 # The tests run the executables in bin/, as a user's script would.
-foreach(t WetFlowSolverTest HelpTest)
+foreach(t WetFlowSolverTest HelpTest SamplePreparationTest)
   add_dependencies(test_applications_${t} wetFlowSolver packGenerator baseGlue layerProfile forcePdf)
 endforeach()
 # layerProfile and forcePdf on hand-made lattice cases (tests/post/LatticeCase.hpp).
