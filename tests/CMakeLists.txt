@@ -16,7 +16,17 @@ endfunction()
 
 set(DEM_TEST_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post applications etc tutorials
     CACHE STRING "The test folders to build (all by default)")
+# The library each test folder needs: a partial developer build (DEM_LIB_FOLDERS) skips the rest.
+set(dem_test_needs_applications dem::application)
+set(dem_test_needs_post dem::post)
+set(dem_test_needs_setup dem::setup)
+set(dem_test_needs_caseio dem::caseio)
+set(dem_test_needs_vtkio dem::vtkio)
 foreach(folder ${DEM_TEST_FOLDERS})
+  set(needed ${dem_test_needs_${folder}})
+  if(needed AND NOT TARGET ${needed})
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()
