@@ -42,7 +42,7 @@ struct PackingSettings {
     double wallSpeed = 0.5;
     double responseTime = 2e-5;
     double dragTime = 0.0;
-    double stressTolerance = 0.05;
+    double stressTolerance = 0.1;
     double kineticEnergyThreshold = 1e-5;
     double checkInterval = 1e-4;
     double maxTime = 0.2;
@@ -69,7 +69,7 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, std::ostre
     s.wallSpeed = d.scalarOr("wallSpeed", 0.5, Range::positive());
     s.responseTime = d.scalarOr("responseTime", 2e-5, Range::positive());
     s.dragTime = d.scalarOr("dragTime", 0.0, Range::nonNegative());
-    s.stressTolerance = d.scalarOr("stressTolerance", 0.05, Range::open(0.0, 1.0));
+    s.stressTolerance = d.scalarOr("stressTolerance", 0.1, Range::open(0.0, 1.0));
     s.kineticEnergyThreshold = d.scalarOr("kineticEnergyThreshold", 1e-5, Range::positive());
     s.checkInterval = d.scalarOr("checkInterval", 1e-4, Range::positive());
     s.maxTime = d.scalarOr("maxTime", 0.2, Range::positive());
