@@ -9,6 +9,7 @@
 #include "dem/caseio/Table.hpp"
 #include "dem/solver/TimeLoop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 
 namespace dem::app {
 
@@ -74,6 +76,79 @@ Index stepsFor(double interval, double dt, std::string const& what, std::ostream
     return steps;
 }
 
+/// The start's overlaps, checked before anything is written: a pair (at least one of them mobile)
+/// overlapping by more than `limit` of the smaller radius would stop the run at its first step
+/// (or, for coincident centres, leave the contact normal undefined), so it is bad input of the
+/// time folder. A cell grid of width 2 R_max keeps this O(N).
+void checkInitialOverlaps(ParticleArrays const& p, Box const& box, double limit, std::string const& folder) {
+    Index const n = p.size();
+    double const cell = 2.0 * p.radius.maxCoeff();
+    auto cellsAlong = [&](double period) { return period > 0.0 ? std::max<long long>(1, static_cast<long long>(period / cell)) : 0; };
+    long long const nx = cellsAlong(box.periodX), ny = cellsAlong(box.periodY);
+    auto index = [&](double x, double period, long long count) -> long long {
+        if (count > 0) return std::min(count - 1, static_cast<long long>(x / (period / static_cast<double>(count))));
+        return static_cast<long long>(std::clamp(std::floor(x / cell), -1e15, 1e15));
+    };
+    auto wrapIndex = [](long long i, long long count) { return count > 0 ? ((i % count) + count) % count : i; };
+    struct Key {
+        long long x, y, z;
+        bool operator==(Key const&) const = default;
+    };
+    struct KeyHash {
+        std::size_t operator()(Key const& k) const {
+            return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+        }
+    };
+    std::unordered_map<Key, std::vector<Index>, KeyHash> cells;
+    std::vector<Key> keyOf(static_cast<std::size_t>(n));
+    for (Index i = 0; i < n; ++i) {
+        Eigen::Vector3d const r = box.wrap(p.position.col(i));
+        Key const k{index(r.x(), box.periodX, nx), index(r.y(), box.periodY, ny), index(r.z(), 0.0, 0)};
+        keyOf[static_cast<std::size_t>(i)] = k;
+        cells[k].push_back(i);
+    }
+    double worst = 0.0;
+    Index worstI = -1, worstJ = -1, count = 0;
+    std::vector<Key> around;
+    for (Index i = 0; i < n; ++i) {
+        Key const k = keyOf[static_cast<std::size_t>(i)];
+        around.clear();
+        for (long long dx = -1; dx <= 1; ++dx)
+            for (long long dy = -1; dy <= 1; ++dy)
+                for (long long dz = -1; dz <= 1; ++dz) {
+                    Key const m{wrapIndex(k.x + dx, nx), wrapIndex(k.y + dy, ny), k.z + dz};
+                    if (std::find(around.begin(), around.end(), m) == around.end()) around.push_back(m);
+                }
+        for (Key const& m : around) {
+            auto const found = cells.find(m);
+            if (found == cells.end()) continue;
+            for (Index const j : found->second) {
+                if (j <= i) continue;
+                if (p.fixed[static_cast<std::size_t>(i)] != 0 && p.fixed[static_cast<std::size_t>(j)] != 0) continue;
+                double const distance = box.minimumImage(p.position.col(i) - p.position.col(j)).norm();
+                double const ratio = (p.radius[i] + p.radius[j] - distance) / std::min(p.radius[i], p.radius[j]);
+                if (ratio > limit) {
+                    ++count;
+                    if (ratio > worst) {
+                        worst = ratio;
+                        worstI = i;
+                        worstJ = j;
+                    }
+                }
+            }
+        }
+    }
+    if (count > 0) {
+        std::ostringstream s;
+        s << folder << "/particles.vtp: grains " << p.id[static_cast<std::size_t>(worstI)] << " and "
+          << p.id[static_cast<std::size_t>(worstJ)] << " overlap by " << worst << " of the smaller radius"
+          << (count > 1 ? " (" + std::to_string(count) + " pairs beyond the limit)" : std::string())
+          << ", beyond maxOverlap " << limit
+          << " (system/controlDict): the run would fail at its first step; move the grains apart";
+        throw InputError(s.str());
+    }
+}
+
 }  // namespace
 
 int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, FlowRunOptions const& options) {
@@ -125,6 +200,8 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
             throw InputError(s.str());
         }
     }
+
+    checkInitialOverlaps(p, box, control.maxOverlap, start.name);
 
     // The clock: keep the origin of the uninterrupted run unless dt was changed since.
     double const fileTime = start.value;

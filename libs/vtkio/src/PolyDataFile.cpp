@@ -9,9 +9,11 @@
 #include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkOutputWindow.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cctype>
@@ -55,6 +57,19 @@ void observe(vtkObject* object, vtkCallbackCommand* command) {
     if (!object) return;
     object->AddObserver(vtkCommand::ErrorEvent, command);
     object->AddObserver(vtkCommand::WarningEvent, command);
+}
+
+/// VTK's own console output off, once per process: every VTK error this library meets becomes
+/// one exception naming the file (the observers above), but objects that the reader creates
+/// inside (vtkPoints given a 2-component array, say) report to the console through vtkLogger,
+/// which would put a second, multi-line message on stderr.
+void silenceVtkConsole() {
+    static bool const done = [] {
+        vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+        vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
+        return true;
+    }();
+    (void)done;
 }
 
 /// The text of an ascii VTK file without its `<InformationKey name="L2_NORM_...">` elements.
@@ -122,6 +137,7 @@ void writePolyData(std::filesystem::path const& file, vtkPolyData* poly, FrameIn
     fieldData->AddArray(originStep);
     poly->SetFieldData(fieldData);
 
+    silenceVtkConsole();
     VtkDiagnostics diagnostics;
     auto command = observerOf(diagnostics);
     vtkNew<vtkXMLPolyDataWriter> writer;
@@ -179,6 +195,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
     if (!type.empty() && type != "PolyData") {
         fail(file, "cannot read file (it is VTK XML " + type + ", expected PolyData)");
     }
+    silenceVtkConsole();
     VtkDiagnostics diagnostics;
     auto command = observerOf(diagnostics);
     vtkNew<vtkXMLPolyDataReader> reader;
