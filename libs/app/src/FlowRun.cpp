@@ -250,6 +250,9 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
         << rc.endStep - scene.step << " steps, a time folder every " << rc.writeEvery << " steps\n"
         << std::flush;
 
+    // A run killed between renaming a time folder into place and updating the collections left
+    // them one folder behind: bring them up to date now that the input is known to be good.
+    updateCollections(run);
     EnergyFile energy(run.root() / "postProcessing" / "energy" / "energy.dat", t0);
     TimeFolderWriter writer(run, control);
     solver::Observers observers;
