@@ -50,6 +50,12 @@ endTime 0.5;
 DICT
 check "foamDictionaryValue reads a value past comments" test "$(foamDictionaryValue controlDict application)" = wetFlowSolver
 
+setDictionaryValue controlDict endTime 0.01
+check "setDictionaryValue replaces a value" test "$(foamDictionaryValue controlDict endTime)" = 0.01
+setDictionaryValue controlDict deltaT 1e-7
+check "setDictionaryValue adds a missing entry" test "$(foamDictionaryValue controlDict deltaT)" = 1e-7
+check "setDictionaryValue keeps the other entries" test "$(foamDictionaryValue controlDict application)" = wetFlowSolver
+
 # cleanCase
 . "$project/etc/CleanFunctions"
 mkdir -p 0 0.01 0.5 1e-05 10 constant system postProcessing/energy .0.02.tmp.123 notATime

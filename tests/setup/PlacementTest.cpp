@@ -95,25 +95,38 @@ TEST(RoughBase, GlueDenseMonolayerWithoutOverlapOrWideHoles) {
         EXPECT_DOUBLE_EQ(base.position(2, i), diameter / 2);
         EXPECT_EQ(base.id[static_cast<std::size_t>(i)], 1000 + i);
     }
-    // The widest hole: over a fine grid of points of the base plane, the largest distance to the
-    // nearest base grain's rim (in the plane of the centres), doubled. It must stay below d_min.
-    double widest = 0.0;
-    int const grid = 120;
-    for (int gx = 0; gx < grid; ++gx) {
-        for (int gy = 0; gy < grid; ++gy) {
-            Eigen::Vector3d const point((gx + 0.5) * period / grid, (gy + 0.5) * period / grid, diameter / 2);
-            double nearest = 1e9;
-            for (Index i = 0; i < base.size(); ++i) {
-                nearest = std::min(nearest, box.minimumImage(point - base.position.col(i)).norm() - base.radius[i]);
-            }
-            widest = std::max(widest, 2.0 * nearest);
-        }
-    }
+    // The widest hole, on a fine grid of the base plane.
+    double const widest = widestHole(base, period, period, 120);
     EXPECT_LT(widest, dMin);             // issue 4: no hole wider than d_min
     EXPECT_LT(widest, 0.32 * diameter);  // RoughBase.hpp: below 0.32 d for spacing 1.05
     // Dense: the base covers at least 70 % of the plane (a touching triangular lattice: 90.7 %).
     double const covered = static_cast<double>(base.size()) * std::numbers::pi * diameter * diameter / 4 / (period * period);
     EXPECT_GT(covered, 0.70);
+}
+
+TEST(RoughBase, SmallPeriodsAreCoveredToo) {
+    // A period of only 3.5 base grains (a 150-grain sample's box): the rows must still close up.
+    for (double period : {5.69e-3, 5.0e-3, 7.3e-3, 8.44e-3}) {
+        Random random(9);
+        double const diameter = 1.6e-3;
+        auto const base = roughBase(period, period * 1.01, diameter, 1.05, 0.025, random, 0);
+        EXPECT_LE(largestOverlap(base, Box{period, period * 1.01}), 0.0) << period;
+        EXPECT_LT(widestHole(base, period, period * 1.01, 120), 0.5 * diameter) << period;  // d_min = d_max / 2
+    }
+}
+
+TEST(RoughBase, WidestHoleOfASquareLatticeIsItsDiagonalGap) {
+    // Four grains of radius R on a square of side a (periodic cell 2a x 2a): the hole at the
+    // centre of each square has diameter sqrt(2) a - 2 R (geometry).
+    double const a = 2e-3, r = 0.6e-3;
+    ParticleArrays p;
+    p.resize(4);
+    for (int k = 0; k < 4; ++k) {
+        p.position.col(k) << (k % 2) * a, (k / 2) * a, 0.0;
+        p.radius[k] = r;
+    }
+    // The grid (step 2e-5 m) misses the exact centre by half a diagonal: up to 2 x 1.42e-5 m.
+    EXPECT_NEAR(widestHole(p, 2 * a, 2 * a, 200), std::sqrt(2.0) * a - 2 * r, 2.9e-5);
 }
 
 }  // namespace

@@ -121,13 +121,19 @@ int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostrea
     GrainId firstId = 0;
     for (auto gid : sample.id) firstId = std::max(firstId, gid + 1);
     auto const base = setup::roughBase(box.periodX, box.periodY, s.baseDiameter, s.baseSpacing, s.baseJitter, random, firstId);
+    double const hole = setup::widestHole(base, box.periodX, box.periodY);
     char line[512];
     std::snprintf(line, sizeof line,
                   "baseGlue: periodic box %.6g x %.6g m; %lld sample grains; rough base of %lld glued grains of %.4g m "
-                  "(spacing %.3g d, jitter %.3g d); largest overlap across the seam %.3g d_min (tolerance %.3g)\n",
+                  "(spacing %.3g d, jitter %.3g d), widest hole %.3g d_min; largest overlap across the seam %.3g d_min "
+                  "(tolerance %.3g)\n",
                   box.periodX, box.periodY, static_cast<long long>(sample.size()), static_cast<long long>(base.size()),
-                  s.baseDiameter, s.baseSpacing, s.baseJitter, seam, s.seamTolerance);
+                  s.baseDiameter, s.baseSpacing, s.baseJitter, hole / dMin, seam, s.seamTolerance);
     log << line;
+    if (hole >= dMin) {
+        throw InputError("system/baseGlueDict: the rough base leaves a hole of " + std::to_string(hole / dMin) +
+                         " d_min, wider than the smallest grain; lower baseSpacing or baseJitter, or raise baseDiameter");
+    }
     if (seam > s.seamTolerance) {
         log << "The seam overlap is beyond the tolerance: the settling relaxes it (its final value is reported)\n";
     }
