@@ -113,6 +113,9 @@ void apply(fs::path const& root, Edit const& e) {
     } else if (e.action == "mkdir") {
         fs::remove_all(path);
         fs::create_directories(path);
+    } else if (e.action == "data") {
+        fs::create_directories(path.parent_path());
+        fs::copy_file(fs::path(DEM_TEST_DATA_DIR) / e.find, path, fs::copy_options::overwrite_existing);
     } else if (e.action == "copy") {
         fs::copy(root / e.find, root / e.replace, fs::copy_options::recursive);
     } else {

@@ -18,6 +18,7 @@
 
 #include <cctype>
 #include <fstream>
+#include <new>
 #include <regex>
 #include <stdexcept>
 #include <string>
@@ -204,7 +205,15 @@ vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
     reader->SetParserErrorObserver(command);
     reader->SetReaderErrorObserver(command);
     reader->SetFileName(file.c_str());
-    reader->Update();
+    try {
+        reader->Update();
+    } catch (std::bad_alloc const&) {
+        // A damaged binary file: a block header (or an array's size) promises more data than
+        // memory holds, and VTK allocates it before it finds the data missing (found by fuzz/).
+        fail(file, "cannot read file (a data block declares an impossible size: the file is damaged)");
+    } catch (std::length_error const&) {
+        fail(file, "cannot read file (a data block declares an impossible size: the file is damaged)");
+    }
     vtkPolyData* output = reader->GetOutput();
     if (diagnostics.errors > 0 || reader->GetErrorCode() != 0 || !output) {
         std::string const reason = vtkReason(diagnostics.firstError);
