@@ -22,6 +22,7 @@ if(DEM_NATIVE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP COMPONENTS CXX)  # optional: threads in the pair loop and the integrator
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 

@@ -4,10 +4,15 @@
 /// About 19,600 mobile grains, radii uniform by volume in [0.4, 0.8] mm (number pdf ~ d^-3), on a
 /// rough base of 1.6 mm fixed grains (25 x 25 on a jittered grid), in a periodic 28.6 mm box.
 /// The grains are laid down one by one (each falls at a random (x, y) onto the pile and slides
-/// down into a pocket, touching its supports with overlaps of at most 0.1 nm, so that contacts and
-/// bridges exist from the start) and given a flowing velocity field: a shear profile down the
-/// slope, 0.6 m/s at the top, plus random agitation of 5 mm/s. A few thousand steps later the
-/// contacts, bridges and rebuilds are those of a sheared, agitated pile; the timed steps follow.
+/// down into a pocket, 0.1 nm at most above its supports, so that gravity makes the contacts (and
+/// the wet law its bridges) within a few tens of steps. The pile is given a velocity profile down
+/// the slope, 0.3 m/s at the base rising linearly to 0.5 m/s at the top, so that the list is
+/// rebuilt from the displacements every few hundred steps as in the flow. The deposited pile is
+/// not in equilibrium: it collapses into its pockets while it is sheared, and the dry contacts
+/// open and close as in a collisional flow (about 0.01 contacts per grain at any instant, the
+/// benchmark prints the count) while the wet grains stay bonded (about 0.9 contacts and 1.1
+/// bridges per grain). A packed, settled, sheared state would take millions of steps to make;
+/// the timed steps follow a few thousand steps of this one.
 
 #include "dem/contact/Laws.hpp"
 #include "dem/solver/Scene.hpp"
@@ -45,8 +50,9 @@ struct ChuteSpec {
     int baseCells = 25;          ///< base grains per side
     double period = 28.6e-3;     ///< box side [m]
     double baseRadius = 0.8e-3;
-    double surfaceSpeed = 0.6;   ///< downslope speed at the top of the pile [m/s]
-    double agitation = 0.005;    ///< random velocity, each component [m/s]
+    double baseSpeed = 0.3;      ///< downslope speed at the bottom of the pile [m/s]
+    double surfaceSpeed = 0.5;   ///< downslope speed at the top of the pile [m/s]
+    double agitation = 0.0;      ///< random velocity, each component [m/s]
     unsigned seed = 2026;
 };
 
@@ -144,7 +150,7 @@ inline solver::Scene chuteScene(ChuteSpec const& spec = {}) {
             if (worst <= 1e-12) break;
             c.z() += worst + 1e-12;
         }
-        c.z() -= 1e-10 * unit(rng);  // touching, about the static load: a contact now, and a bridge in a wet scene
+        c.z() += 1e-10 * unit(rng);  // all but touching: gravity closes the gaps within a few tens of steps
         c = box.wrap(c);
         x = c.x();
         y = c.y();
@@ -158,7 +164,7 @@ inline solver::Scene chuteScene(ChuteSpec const& spec = {}) {
         p.id[static_cast<std::size_t>(k)] = k + 1;
         if (p.fixed[static_cast<std::size_t>(k)] != 0) continue;
         double const height = std::clamp(p.position(2, k) / top, 0.0, 1.0);
-        p.velocity.col(k) = Eigen::Vector3d(spec.surfaceSpeed * height + spec.agitation * noise(rng),
+        p.velocity.col(k) = Eigen::Vector3d(spec.baseSpeed + (spec.surfaceSpeed - spec.baseSpeed) * height + spec.agitation * noise(rng),
                                             spec.agitation * noise(rng), spec.agitation * noise(rng));
     }
     p.setDensity(rho);

@@ -89,6 +89,21 @@ void integrator(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * p.size());
 }
 
+/// The fused passes the time loop uses (beginStep, endStep), against the separate ones above.
+void integratorFused(benchmark::State& state) {
+    solver::Scene s = developed<contact::DryContact>();
+    auto& p = s.particles;
+    integrate::VelocityVerlet vv;
+    Eigen::Matrix3Xd v(3, p.size()), w(3, p.size());
+    Eigen::Vector3d const g(0.0, 0.0, 0.0);
+    for (auto _ : state) {
+        vv.beginStep(p, 1e-12, s.box, v, w);
+        vv.endStep(p, 1e-12, g);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * p.size());
+}
+
 template <class Law>
 void wholeStep(benchmark::State& state) {
     solver::Scene s = developed<Law>();
@@ -97,6 +112,7 @@ void wholeStep(benchmark::State& state) {
     c.skin = bench::skin;
     c.endStep = 1 << 30;
     solver::TimeLoop<Law> loop(bench::paperLaw<Law>(), c, s);
+    loop.sortGrainsInSpace(true);
     for (auto _ : state) loop.advance();
     state.SetItemsProcessed(state.iterations() * s.particles.mobileCount());
 }
@@ -106,7 +122,8 @@ void wholeStep(benchmark::State& state) {
 BENCHMARK(pairKernel<dem::contact::DryContact>)->Name("pairKernel/dry")->Unit(benchmark::kMicrosecond);
 BENCHMARK(pairKernel<dem::contact::WetContact>)->Name("pairKernel/wet")->Unit(benchmark::kMicrosecond);
 BENCHMARK(rebuild)->Name("neighbourRebuild/wet")->Unit(benchmark::kMicrosecond);
-BENCHMARK(integrator)->Name("integrator")->Unit(benchmark::kMicrosecond);
+BENCHMARK(integrator)->Name("integrator/separate")->Unit(benchmark::kMicrosecond);
+BENCHMARK(integratorFused)->Name("integrator/fused")->Unit(benchmark::kMicrosecond);
 BENCHMARK(wholeStep<dem::contact::DryContact>)->Name("step/dry")->Unit(benchmark::kMicrosecond);
 BENCHMARK(wholeStep<dem::contact::WetContact>)->Name("step/wet")->Unit(benchmark::kMicrosecond);
 

@@ -7,7 +7,7 @@
 // hand or by etc/benchmark/compareLammps.
 //
 //   sceneBenchmark [--law dry|wet|both] [--steps N] [--develop N] [--repeat N] [--threads N]
-//                  [--mobile N] [--write-lammps FILE]
+//                  [--mobile N] [--write-lammps FILE] [--no-sort]
 
 #include "ChuteScene.hpp"
 
@@ -43,6 +43,7 @@ struct Options {
     int threads = 1;
     Index mobile = 19600;
     std::string lammps;
+    bool sort = true;
 };
 
 double peakRssBytes() {
@@ -130,6 +131,7 @@ void benchmark(char const* name, Options const& o) {
         solver::RunControl c = control;
         c.endStep = run.step + o.steps;
         solver::TimeLoop<Law> loop(law, c, run);
+        loop.sortGrainsInSpace(o.sort);
         double pairSteps = 0.0;
         auto const t0 = std::chrono::steady_clock::now();
         for (Index s = 0; s < o.steps; ++s) {
@@ -188,9 +190,10 @@ int main(int argc, char** argv) {
         else if (arg == "--threads") o.threads = std::stoi(next());
         else if (arg == "--mobile") o.mobile = std::stoll(next());
         else if (arg == "--write-lammps") o.lammps = next();
+        else if (arg == "--no-sort") o.sort = false;
         else {
             std::cerr << "usage: sceneBenchmark [--law dry|wet|both] [--steps N] [--develop N] [--repeat N] [--threads N]"
-                         " [--mobile N] [--write-lammps FILE]\n";
+                         " [--mobile N] [--write-lammps FILE] [--no-sort]\n";
             return 2;
         }
     }

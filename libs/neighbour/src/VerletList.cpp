@@ -1,6 +1,11 @@
 #include "dem/neighbour/VerletList.hpp"
 
 #include <algorithm>
+#include <limits>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <stdexcept>
 
 namespace dem::neighbour {
@@ -93,20 +98,88 @@ void VerletList::build(ParticleArrays const& p, Box const& box) {
     referencePosition_ = p.position;
     builtIds_ = p.id;
     ++builds_;
+    partitionRows();
+}
+
+void VerletList::partitionRows() {
+    int threads = requestedThreads_;
+#ifdef _OPENMP
+    if (threads <= 0) threads = neighbours_.size() > 8192 ? omp_get_max_threads() : 1;
+#else
+    threads = 1;
+#endif
+    threads = std::max(1, threads);
+    auto const n = static_cast<Index>(offsets_.size()) - 1;
+    blocks_.resize(static_cast<std::size_t>(threads));
+    auto const pairs = static_cast<double>(neighbours_.size());
+    Index row = 0;
+    for (int t = 0; t < threads; ++t) {
+        auto& b = blocks_[static_cast<std::size_t>(t)];
+        b.rowBegin = row;
+        if (t + 1 == threads) row = n;
+        else {
+            auto const target = static_cast<std::int64_t>(pairs * (t + 1) / threads);
+            while (row < n && offsets_[static_cast<std::size_t>(row)] < target) ++row;
+        }
+        b.rowEnd = row;
+        Index last = b.rowEnd - 1;  // the highest partner of these rows
+        for (Index i = b.rowBegin; i < b.rowEnd; ++i) {
+            auto const e = offsets_[static_cast<std::size_t>(i) + 1];
+            if (e > offsets_[static_cast<std::size_t>(i)]) last = std::max<Index>(last, neighbours_[static_cast<std::size_t>(e) - 1]);
+        }
+        auto const spill = static_cast<std::size_t>(3 * std::max<Index>(0, last - b.rowEnd + 1));
+        b.spillForce.assign(spill, 0.0);
+        b.spillTorque.assign(spill, 0.0);
+    }
+}
+
+void VerletList::sortAndBuild(ParticleArrays& p, Box const& box, std::vector<Index>& order) {
+    Index const n = p.size();
+    double const maxRadius = n > 0 ? p.radius.maxCoeff() : 0.0;
+    cells_.build(p, box, 2.0 * maxRadius + reach_ + skin_);
+    auto const& start = cells_.cellStart();
+    auto const& grains = cells_.cellGrains();
+    order.assign(grains.begin(), grains.end());
+    for (std::size_t c = 0; c + 1 < start.size(); ++c) {
+        std::sort(order.begin() + start[c], order.begin() + start[c + 1],
+                  [&](Index a, Index b) { return p.id[static_cast<std::size_t>(a)] < p.id[static_cast<std::size_t>(b)]; });
+    }
+    p.reorder(order);
+    build(p, box);
 }
 
 bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
     if (builds_ == 0 || referencePosition_.cols() != p.position.cols()) return true;
+    // The largest displacement since the build, nearest image by compare and subtract (positions
+    // are wrapped, so at most one period off), in blocks that the compiler vectorises.
     double const limit2 = 0.25 * skin_ * skin_;
-    for (Index i = 0; i < p.size(); ++i) {
-        if (box.minimumImage(p.position.col(i) - referencePosition_.col(i)).squaredNorm() > limit2) return true;
+    double const lx = box.periodicX() ? box.periodX : 0.0, ly = box.periodicY() ? box.periodY : 0.0;
+    double const hx = box.periodicX() ? 0.5 * lx : std::numeric_limits<double>::infinity();
+    double const hy = box.periodicY() ? 0.5 * ly : std::numeric_limits<double>::infinity();
+    double const* const x = p.position.data();
+    double const* const r = referencePosition_.data();
+    Index const n = p.size();
+    constexpr Index block = 256;
+    for (Index b0 = 0; b0 < n; b0 += block) {
+        Index const b1 = std::min(n, b0 + block);
+        double largest = 0.0;
+        for (Index i = b0; i < b1; ++i) {
+            double dx = x[3 * i] - r[3 * i], dy = x[3 * i + 1] - r[3 * i + 1];
+            double const dz = x[3 * i + 2] - r[3 * i + 2];
+            dx -= dx > hx ? lx : (dx < -hx ? -lx : 0.0);
+            dy -= dy > hy ? ly : (dy < -hy ? -ly : 0.0);
+            largest = std::max(largest, dx * dx + dy * dy + dz * dz);
+        }
+        if (largest > limit2) return true;
     }
     return false;
 }
 
 std::size_t VerletList::workspaceBytes() const {
+    std::size_t spill = 0;
+    for (auto const& b : blocks_) spill += (b.spillForce.capacity() + b.spillTorque.capacity()) * sizeof(double);
     return static_cast<std::size_t>(referencePosition_.size()) * sizeof(double) + builtIds_.capacity() * sizeof(GrainId) +
-           cells_.bytes();
+           cells_.bytes() + spill;
 }
 
 std::size_t VerletList::contactCount() const {

@@ -13,9 +13,12 @@
 /// the restitution bias shrinks 4x per halving of dt instead of 2x (physics.md 4.1 and 6.3; the
 /// collision tests in tests/integrate measure both).
 
+#include "dem/core/Box.hpp"
 #include "dem/core/ParticleArrays.hpp"
 
 #include <Eigen/Core>
+
+#include <cmath>
 
 namespace dem::integrate {
 
@@ -46,6 +49,89 @@ struct VelocityVerlet {
             if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
             velocity.col(i) += (half * p.invMass[i]) * p.force.col(i);
             angularVelocity.col(i) += (half * p.invInertia[i]) * p.torque.col(i);
+        }
+    }
+
+    /// The first pass of a step, fused (TimeLoop): firstHalf, the wrap into the periodic box, the
+    /// predicted damping velocities (only when dampingVelocity is predicted: the lagged ones are
+    /// p.velocity itself, nothing is copied) and the cleared force and torque accumulators, in one
+    /// sweep over the grains. The arithmetic of each grain is that of the separate passes, so the
+    /// result is the same bit for bit. The buffers must have p's size.
+    void beginStep(ParticleArrays& p, double dt, Box const& box, Eigen::Matrix3Xd& velocity,
+                   Eigen::Matrix3Xd& angularVelocity) const {
+        double const half = 0.5 * dt;
+        bool const predict = dampingVelocity == DampingVelocity::predicted;
+        bool const px = box.periodicX(), py = box.periodicY();
+        double const lx = box.periodX, ly = box.periodY;
+        Index const n = p.size();
+        double* const x = p.position.data();
+        double* const v = p.velocity.data();
+        double* const w = p.angularVelocity.data();
+        double* const f = p.force.data();
+        double* const t = p.torque.data();
+        double* const vs = predict ? velocity.data() : nullptr;
+        double* const ws = predict ? angularVelocity.data() : nullptr;
+        double const* const im = p.invMass.data();
+        double const* const ii = p.invInertia.data();
+        std::uint8_t const* const fixed = p.fixed.data();
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if (n > 4096)
+#endif
+        for (Index i = 0; i < n; ++i) {
+            Index const a = 3 * i;
+            if (fixed[i] == 0) {
+                double const km = half * im[i], ki = half * ii[i];
+                for (int d = 0; d < 3; ++d) {
+                    v[a + d] += km * f[a + d];
+                    w[a + d] += ki * t[a + d];
+                    x[a + d] += dt * v[a + d];
+                }
+                if (predict) {
+                    for (int d = 0; d < 3; ++d) {
+                        vs[a + d] = v[a + d] + km * f[a + d];
+                        ws[a + d] = w[a + d] + ki * t[a + d];
+                    }
+                }
+            } else if (predict) {
+                for (int d = 0; d < 3; ++d) {
+                    vs[a + d] = v[a + d];
+                    ws[a + d] = w[a + d];
+                }
+            }
+            if (px && (x[a] < 0.0 || x[a] >= lx)) x[a] -= lx * std::floor(x[a] / lx);
+            if (py && (x[a + 1] < 0.0 || x[a + 1] >= ly)) x[a + 1] -= ly * std::floor(x[a + 1] / ly);
+            for (int d = 0; d < 3; ++d) {
+                f[a + d] = 0.0;
+                t[a + d] = 0.0;
+            }
+        }
+    }
+
+    /// The last pass of a step, fused (TimeLoop): F += m g on the mobile grains, then secondHalf.
+    void endStep(ParticleArrays& p, double dt, Eigen::Vector3d const& gravity) const {
+        double const half = 0.5 * dt;
+        Index const n = p.size();
+        double* const v = p.velocity.data();
+        double* const w = p.angularVelocity.data();
+        double* const f = p.force.data();
+        double const* const t = p.torque.data();
+        double const* const m = p.mass.data();
+        double const* const im = p.invMass.data();
+        double const* const ii = p.invInertia.data();
+        std::uint8_t const* const fixed = p.fixed.data();
+        double const g[3] = {gravity.x(), gravity.y(), gravity.z()};
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if (n > 4096)
+#endif
+        for (Index i = 0; i < n; ++i) {
+            if (fixed[i] != 0) continue;
+            Index const a = 3 * i;
+            double const km = half * im[i], ki = half * ii[i];
+            for (int d = 0; d < 3; ++d) {
+                f[a + d] += m[i] * g[d];
+                v[a + d] += km * f[a + d];
+                w[a + d] += ki * t[a + d];
+            }
         }
     }
 

@@ -13,15 +13,11 @@
 #include <cmath>
 #include <vector>
 
-namespace dem::neighbour {
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
-/// What one force evaluation saw, for the progress line and the failure checks.
-struct PairLoopStatistics {
-    double largestOverlap = 0.0;      ///< max h over the pairs in contact [m]
-    double largestOverlapRatio = 0.0; ///< max h / min(R_i, R_j)
-    Index overlapI = -1;              ///< the pair with the largest ratio (indices)
-    Index overlapJ = -1;
-};
+namespace dem::neighbour {
 
 /// Per-pair forces of one evaluation, kept only when an output asks for them (a write step).
 struct PairForceRecord {
@@ -29,53 +25,90 @@ struct PairForceRecord {
     std::vector<Eigen::Vector3d> tangentialForce; ///< f_t per list entry [N]
 };
 
-/// Add the pair forces and torques of `law` to p.force and p.torque, using the velocities
-/// `velocity` and `angularVelocity` in the dashpots (the predicted or the lagged ones), and update
-/// every pair's state. With a record, also keep every listed pair's force.
-template <class Law>
-PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleArrays& p, Box const& box,
-                                     Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity,
-                                     double dt, PairForceRecord* record = nullptr) {
-    PairLoopStatistics stats;
-    auto const& offsets = list.offsets();
-    auto const& partners = list.neighbours();
-    auto& states = list.states();
-    if (record != nullptr) {
-        record->normalForce.assign(partners.size(), 0.0);
-        record->tangentialForce.assign(partners.size(), Eigen::Vector3d::Zero());
+namespace detail {
+
+/// Nearest image of r_i - r_j for positions wrapped into [0, L): at most one period off, so a
+/// compare and a subtraction replace the division and rounding of Box::minimumImage.
+struct NearestImage {
+    double periodX, periodY, halfX, halfY;
+    bool px, py;
+    explicit NearestImage(Box const& b)
+        : periodX(b.periodX), periodY(b.periodY), halfX(0.5 * b.periodX), halfY(0.5 * b.periodY), px(b.periodicX()),
+          py(b.periodicY()) {}
+    void apply(double& dx, double& dy) const {
+        if (px) {
+            if (dx > halfX) dx -= periodX;
+            else if (dx < -halfX) dx += periodX;
+        }
+        if (py) {
+            if (dy > halfY) dy -= periodY;
+            else if (dy < -halfY) dy += periodY;
+        }
     }
+};
+
+/// Rows [rowBegin, rowEnd) of the pair loop. Forces on partners j < directEnd go straight to
+/// p.force and p.torque; those on j >= directEnd (rows of a later thread) go to the spill
+/// arrays, indexed from directEnd, which the caller adds in afterwards in a fixed order.
+template <class Law>
+PairLoopStatistics pairRows(Law const& law, VerletList& list, ParticleArrays& p, NearestImage const& image,
+                            Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity, double dt,
+                            PairForceRecord* record, Index rowBegin, Index rowEnd, Index directEnd, double* spillForce,
+                            double* spillTorque) {
+    PairLoopStatistics stats;
+    auto const* const offsets = list.offsets().data();
+    auto const* const partners = list.neighbours().data();
+    auto* const states = list.states().data();
+    double const* const x = p.position.data();
+    double const* const radius = p.radius.data();
+    double* const force = p.force.data();
+    double* const torque = p.torque.data();
     double const reach = law.reach();
-    Index const n = p.size();
-    for (Index i = 0; i < n; ++i) {
-        Eigen::Vector3d const xi = p.position.col(i);
-        double const ri = p.radius[i];
+    for (Index i = rowBegin; i < rowEnd; ++i) {
+        auto const begin = offsets[i], end = offsets[i + 1];
+        if (begin == end) continue;
+        double const xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+        double const ri = radius[i];
         Eigen::Vector3d forceI = Eigen::Vector3d::Zero();
         Eigen::Vector3d torqueI = Eigen::Vector3d::Zero();
-        auto const end = offsets[static_cast<std::size_t>(i) + 1];
-        for (auto k = offsets[static_cast<std::size_t>(i)]; k < end; ++k) {
-            Index const j = partners[static_cast<std::size_t>(k)];
-            auto& state = states[static_cast<std::size_t>(k)];
-            double const rj = p.radius[j];
-            Eigen::Vector3d const separation = box.minimumImage(xi - p.position.col(j));
-            double const distance2 = separation.squaredNorm();
+        for (auto k = begin; k < end; ++k) {
+            Index const j = partners[k];
+            auto& state = states[k];
+            double const rj = radius[j];
+            double dx = xi - x[3 * j], dy = yi - x[3 * j + 1];
+            double const dz = zi - x[3 * j + 2];
+            image.apply(dx, dy);
+            double const distance2 = dx * dx + dy * dy + dz * dz;
             double const touching = ri + rj;
             // Early exit without a square root: apart, and no bridge that could still hold them.
-            double const range = (Law::hasCohesion && state.bridge != 0) ? touching + reach : touching;
+            double range = touching;
+            if constexpr (Law::hasCohesion) {
+                if (state.bridge != 0) range += reach;
+            }
             if (distance2 > range * range) {
                 if (state.active()) Law::release(state);
                 continue;
             }
             double const distance = std::sqrt(distance2);
-            contact::PairGeometry const geometry{separation / distance, distance - touching, ri, rj};
+            double const inverse = 1.0 / distance;
+            Eigen::Vector3d const separation(dx, dy, dz);
+            contact::PairGeometry const geometry{separation * inverse, distance - touching, ri, rj};
             auto const kinematics = contact::pairKinematics(geometry, velocity.col(i), velocity.col(j),
                                                             angularVelocity.col(i), angularVelocity.col(j));
             contact::PairForce const f = law(geometry, kinematics, state, dt);
-            Eigen::Vector3d const force = f.normal * geometry.normal + f.tangential;
+            Eigen::Vector3d const fij = f.normal * geometry.normal + f.tangential;
             Eigen::Vector3d const turn = geometry.normal.cross(f.tangential);  // tau_i = -a_i n x f_t
-            forceI += force;
+            forceI += fij;
             torqueI -= geometry.armI() * turn;
-            p.force.col(j) -= force;
-            p.torque.col(j) -= geometry.armJ() * turn;
+            double const armJ = geometry.armJ();
+            double* const fj = j < directEnd ? force + 3 * j : spillForce + 3 * (j - directEnd);
+            double* const tj = j < directEnd ? torque + 3 * j : spillTorque + 3 * (j - directEnd);
+            fj[0] -= fij.x();
+            fj[1] -= fij.y();
+            fj[2] -= fij.z();
+            tj[0] -= armJ * turn.x();
+            tj[1] -= armJ * turn.y();
+            tj[2] -= armJ * turn.z();
             if (geometry.gap < 0.0) {
                 double const ratio = -geometry.gap / std::min(ri, rj);
                 if (ratio > stats.largestOverlapRatio) {
@@ -90,8 +123,70 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
                 record->tangentialForce[static_cast<std::size_t>(k)] = f.tangential;
             }
         }
-        p.force.col(i) += forceI;
-        p.torque.col(i) += torqueI;
+        force[3 * i] += forceI.x();
+        force[3 * i + 1] += forceI.y();
+        force[3 * i + 2] += forceI.z();
+        torque[3 * i] += torqueI.x();
+        torque[3 * i + 1] += torqueI.y();
+        torque[3 * i + 2] += torqueI.z();
+    }
+    return stats;
+}
+
+}  // namespace detail
+
+/// Add the pair forces and torques of `law` to p.force and p.torque, using the velocities
+/// `velocity` and `angularVelocity` in the dashpots (the predicted or the lagged ones), and update
+/// every pair's state. With a record, also keep every listed pair's force.
+///
+/// Threads (OpenMP): the rows are cut into one contiguous block per thread with about equal
+/// numbers of pairs (VerletList::partition, fixed at each rebuild). A thread writes the forces on
+/// its own rows' grains directly and those on later grains into its own spill arrays; the spills
+/// are added in thread order after the loop. The result depends only on the thread count, never
+/// on timing; on one thread there is no spill and the sums are those of a single pass.
+template <class Law>
+PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleArrays& p, Box const& box,
+                                     Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity,
+                                     double dt, PairForceRecord* record = nullptr) {
+    if (record != nullptr) {
+        record->normalForce.assign(list.pairCount(), 0.0);
+        record->tangentialForce.assign(list.pairCount(), Eigen::Vector3d::Zero());
+    }
+    detail::NearestImage const image(box);
+    Index const n = p.size();
+    int const threads = list.threadCount();
+    if (threads <= 1 || static_cast<Index>(list.offsets().size()) != n + 1) {
+        return detail::pairRows(law, list, p, image, velocity, angularVelocity, dt, record, 0, n, n, nullptr, nullptr);
+    }
+    auto& blocks = list.partition();
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads)
+#endif
+    {
+#ifdef _OPENMP
+        int const t = omp_get_thread_num();
+#else
+        for (int t = 0; t < threads; ++t)
+#endif
+        {
+            auto& b = blocks[static_cast<std::size_t>(t)];
+            std::fill(b.spillForce.begin(), b.spillForce.end(), 0.0);
+            std::fill(b.spillTorque.begin(), b.spillTorque.end(), 0.0);
+            b.statistics =
+                detail::pairRows(law, list, p, image, velocity, angularVelocity, dt, record, b.rowBegin, b.rowEnd, b.rowEnd,
+                                 b.spillForce.data(), b.spillTorque.data());
+        }
+    }
+    PairLoopStatistics stats;
+    for (int t = 0; t < threads; ++t) {
+        auto const& b = blocks[static_cast<std::size_t>(t)];
+        stats.merge(b.statistics);
+        double* const force = p.force.data() + 3 * b.rowEnd;
+        double* const torque = p.torque.data() + 3 * b.rowEnd;
+        for (std::size_t k = 0; k < b.spillForce.size(); ++k) {
+            force[k] += b.spillForce[k];
+            torque[k] += b.spillTorque[k];
+        }
     }
     return stats;
 }

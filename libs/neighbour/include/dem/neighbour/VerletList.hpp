@@ -14,6 +14,7 @@
 #include "dem/core/ParticleArrays.hpp"
 #include "dem/neighbour/CellList.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -35,6 +36,34 @@ struct PairKeyHash {
     }
 };
 
+/// What one force evaluation saw, for the progress line and the failure checks.
+struct PairLoopStatistics {
+    double largestOverlap = 0.0;      ///< max h over the pairs in contact [m]
+    double largestOverlapRatio = 0.0; ///< max h / min(R_i, R_j)
+    Index overlapI = -1;              ///< the pair with the largest ratio (indices)
+    Index overlapJ = -1;
+
+    /// Fold in the statistics of rows that come later (the first largest ratio wins, as in one pass).
+    void merge(PairLoopStatistics const& later) {
+        if (later.largestOverlapRatio > largestOverlapRatio) {
+            largestOverlapRatio = later.largestOverlapRatio;
+            overlapI = later.overlapI;
+            overlapJ = later.overlapJ;
+        }
+        largestOverlap = std::max(largestOverlap, later.largestOverlap);
+    }
+};
+
+/// One thread's share of the pair loop: rows [rowBegin, rowEnd), and the forces and torques it
+/// puts on grains rowEnd .. rowEnd + spill/3 - 1 (rows of later threads), added in afterwards.
+struct RowBlock {
+    Index rowBegin = 0;
+    Index rowEnd = 0;
+    std::vector<double> spillForce;
+    std::vector<double> spillTorque;
+    PairLoopStatistics statistics;
+};
+
 class VerletList {
 public:
     /// reach: the law's range beyond contact [m]; skin: the list's margin [m] (> 0).
@@ -45,6 +74,17 @@ public:
 
     /// Rebuild from the current positions, carrying over the state of active pairs.
     void build(ParticleArrays const& p, Box const& box);
+
+    /// Sort the grains in space (by cell, then by id: a function of the positions and ids only),
+    /// reorder p accordingly and rebuild. `order` receives the permutation applied (new k = old
+    /// order[k]) so that the caller can move its own per-grain arrays with the grains.
+    void sortAndBuild(ParticleArrays& p, Box const& box, std::vector<Index>& order);
+
+    /// Threads for the pair loop: 0 (the default) takes OpenMP's maximum at each build, for lists of
+    /// more than a few thousand pairs; n > 0 fixes it.
+    void setThreads(int n) { requestedThreads_ = n; }
+    int threadCount() const { return static_cast<int>(blocks_.size()); }
+    std::vector<RowBlock>& partition() { return blocks_; }
 
     /// True when some grain moved more than skin/2 since the last build (or none was made).
     bool needsRebuild(ParticleArrays const& p, Box const& box) const;
@@ -79,6 +119,9 @@ private:
     std::vector<GrainId> builtIds_;  // ids at the last build, for carrying state over
     std::unordered_map<PairKey, contact::PairState, PairKeyHash> seeded_;
     long long builds_ = 0;
+    int requestedThreads_ = 0;
+    std::vector<RowBlock> blocks_;
+    void partitionRows();
 };
 
 }  // namespace dem::neighbour

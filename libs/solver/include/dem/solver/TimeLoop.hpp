@@ -3,6 +3,8 @@
 /// The time step as a short list of named, timed phases (architecture.md "One step"; LAMMPS
 /// Verlet::run):
 ///   firstHalf -> wrap -> rebuildIfNeeded -> computeForces -> secondHalf -> observe
+/// (firstHalf, wrap, the dashpot velocities and the cleared accumulators are one pass over the
+/// grains, VelocityVerlet::beginStep; gravity and secondHalf another, endStep).
 /// The loop knows no file format: frames, energy samples and progress go to callbacks.
 
 #include "dem/neighbour/PairLoop.hpp"
@@ -19,6 +21,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace dem::solver {
 
@@ -126,6 +129,12 @@ public:
     double meanMass() const { return meanMass_; }
     double meanDiameter() const { return meanDiameter_; }
 
+    /// Sort the grains in space at every list rebuild (off by default): cache locality for large
+    /// scenes and small spill blocks for the threads. The grains keep their ids but change index,
+    /// so a caller that holds indices across a run must map them by id. The order is a function of
+    /// the positions and ids only, and a restart rebuilds at the same steps, so restarts stay exact.
+    void sortGrainsInSpace(bool on) { spatialSort_ = on; }
+
     /// Bytes of the loop's own work arrays and the list's (not the particle arrays, not the rows
     /// and states), for the benchmarks' memory per grain.
     std::size_t workspaceBytes() const {
@@ -139,13 +148,17 @@ public:
         auto& p = scene_.particles;
         double const dt = control_.deltaT;
         timed(integratePhase, [&] {
-            integrator_.firstHalf(p, dt);
-            wrap();
+            // firstHalf, wrap, the dashpots' velocities and cleared accumulators: one pass.
+            if (dampingVelocity_.cols() != p.size()) {
+                dampingVelocity_.resize(3, p.size());
+                dampingAngularVelocity_.resize(3, p.size());
+            }
+            integrator_.beginStep(p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_);
         });
         timed(neighbourPhase, [&] { rebuildIfNeeded(); });
         timed(forcesPhase, [&] { computeForces(record); });
         timed(integratePhase, [&] {
-            integrator_.secondHalf(p, dt);
+            integrator_.endStep(p, dt, scene_.gravity.acceleration);  // gravity, then secondHalf
             if constexpr (Walls::active) walls_.move(dt);
         });
         ++scene_.step;
@@ -225,28 +238,47 @@ private:
         times_.seconds[phase] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
 
-    void wrap() {
-        auto& p = scene_.particles;
-        if (!scene_.box.periodicX() && !scene_.box.periodicY()) return;
-        for (Index i = 0; i < p.size(); ++i) p.position.col(i) = scene_.box.wrap(p.position.col(i));
-    }
-
     void rebuildIfNeeded() {
-        if (rebuildNext_ || list_.needsRebuild(scene_.particles, scene_.box)) {
-            list_.build(scene_.particles, scene_.box);
+        auto& p = scene_.particles;
+        if (rebuildNext_ || list_.needsRebuild(p, scene_.box)) {
+            // Grains sorted in space at every rebuild (a function of positions and ids only, so a
+            // restart, which rebuilds at the same steps, sorts the same way); the dashpot
+            // velocities move with them.
+            if (!spatialSort_) {
+                list_.build(p, scene_.box);
+            } else {
+                list_.sortAndBuild(p, scene_.box, order_);
+                if (integrator_.dampingVelocity == integrate::DampingVelocity::predicted) {
+                    permute(dampingVelocity_);
+                    permute(dampingAngularVelocity_);
+                }
+            }
             rebuildNext_ = false;
         }
     }
 
+    void permute(Eigen::Matrix3Xd& m) {
+        scratch_.resize(3, m.cols());
+        for (std::size_t k = 0; k < order_.size(); ++k) scratch_.col(static_cast<Eigen::Index>(k)) = m.col(order_[k]);
+        m.swap(scratch_);
+    }
+
+    Eigen::Matrix3Xd const& dashpotVelocity() const {
+        return integrator_.dampingVelocity == integrate::DampingVelocity::predicted ? dampingVelocity_
+                                                                                      : scene_.particles.velocity;
+    }
+    Eigen::Matrix3Xd const& dashpotAngularVelocity() const {
+        return integrator_.dampingVelocity == integrate::DampingVelocity::predicted ? dampingAngularVelocity_
+                                                                                      : scene_.particles.angularVelocity;
+    }
+
     void computeForces(neighbour::PairForceRecord* record) {
         auto& p = scene_.particles;
-        integrator_.dampingVelocities(p, control_.deltaT, dampingVelocity_, dampingAngularVelocity_);
-        p.clearForces();
-        stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dampingVelocity_, dampingAngularVelocity_,
+        // The accumulators were cleared and the dashpot velocities set by beginStep.
+        stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dashpotVelocity(), dashpotAngularVelocity(),
                                               control_.deltaT, record);
-        if constexpr (Walls::active) walls_.apply(p, dampingVelocity_, control_.deltaT);
-        if (record != nullptr) contactForce_ = p.force;  // what particles.vtp stores as `force`
-        scene_.gravity.apply(p);
+        if constexpr (Walls::active) walls_.apply(p, dashpotVelocity(), control_.deltaT);
+        if (record != nullptr) contactForce_ = p.force;  // what particles.vtp stores as `force`; gravity comes in endStep
     }
 
     std::string where() const {
@@ -326,9 +358,12 @@ private:
     integrate::VelocityVerlet integrator_;
     Eigen::Matrix3Xd dampingVelocity_;
     Eigen::Matrix3Xd dampingAngularVelocity_;
+    Eigen::Matrix3Xd scratch_;
+    std::vector<Index> order_;
     neighbour::PairLoopStatistics stats_;
     PhaseTimes times_;
     bool rebuildNext_ = true;
+    bool spatialSort_ = false;
     Index mobile_ = 0;
     double minRadius_ = 0.0, minDiameter_ = 0.0, meanMass_ = 0.0, meanDiameter_ = 0.0, gravityScale_ = 9.81;
 };
