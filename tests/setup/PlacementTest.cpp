@@ -74,8 +74,9 @@ TEST(GeometricCompaction, DensifiesWithoutOverlapBeyondItsTolerance) {
     auto const result = compactGeometrically(p, Eigen::Vector3d::Zero(), upper, 0.7, tolerance);
     EXPECT_GT(result.packingFraction, before + 0.15);  // from a loose ~0.3 towards jamming (~0.55-0.64)
     EXPECT_NEAR(result.packingFraction, solidVolume(p) / upper.prod(), 1e-12);
-    EXPECT_LE(largestOverlap(p), tolerance * 1.0001);  // physics: nothing deeper than the tolerance
-    EXPECT_LE(result.largestOverlap, tolerance * 1.0001);
+    // GeometricCompaction.hpp: the final stretch by (1 + tolerance) opens every remaining overlap.
+    EXPECT_LE(largestOverlap(p), 0.0);
+    EXPECT_LE(result.largestOverlap, 0.0);
     for (Index i = 0; i < p.size(); ++i) {
         for (int a = 0; a < 3; ++a) {
             EXPECT_GE(p.position(a, i) - p.radius[i], -tolerance * dMin);

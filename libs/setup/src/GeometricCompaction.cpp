@@ -99,9 +99,12 @@ GeometricCompactionResult compactGeometrically(ParticleArrays& p, Eigen::Vector3
             result.jammed = true;
         }
     }
-    // Scale back about `lower`: true radii in a box smaller by 1/scale.
-    for (Index i = 0; i < p.size(); ++i) p.position.col(i) = lower + (p.position.col(i) - lower) / scale;
-    upper = lower + (upper - lower) / scale;
+    // Scale back about `lower`: true radii in a box smaller by 1/scale, stretched by a further
+    // (1 + overlapTolerance) so that every remaining overlap (at most overlapTolerance d_min, less
+    // than overlapTolerance (R_i + R_j)) opens: the DEM starts without stored elastic energy.
+    double const stretch = (1.0 + overlapTolerance) / scale;
+    for (Index i = 0; i < p.size(); ++i) p.position.col(i) = lower + (p.position.col(i) - lower) * stretch;
+    upper = lower + (upper - lower) * stretch;
     result.packingFraction = solid / (upper - lower).prod();
     // Largest remaining overlap with the true radii.
     list = neighbour::VerletList(0.0, 0.1 * dMin);

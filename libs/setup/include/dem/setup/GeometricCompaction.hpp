@@ -5,7 +5,8 @@
 /// inflation their overlaps (with each other and with the six walls of the box) are removed by a
 /// purely geometric projection, until the inflation no longer relaxes (jamming of frictionless
 /// spheres) or a target packing fraction is reached. Then the configuration is scaled back so the
-/// grains keep their true diameters in a smaller box. No dynamics, no material: it only finds a
+/// grains keep their true diameters in a smaller box, and stretched by (1 + overlapTolerance) so
+/// that no overlap is left (the DEM compaction starts without stored elastic energy). No dynamics, no material: it only finds a
 /// dense, nearly overlap-free arrangement that the servo-controlled DEM compaction then brings to
 /// the confining stress and to equilibrium.
 
