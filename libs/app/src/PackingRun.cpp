@@ -43,7 +43,7 @@ struct PackingSettings {
     double responseTime = 2e-5;
     double dragTime = 0.0;
     double stressTolerance = 0.1;
-    double kineticEnergyThreshold = 1e-5;
+    double kineticEnergyThreshold = 1e-4;
     double checkInterval = 1e-4;
     double maxTime = 0.2;
     bool binary = true;
@@ -70,7 +70,7 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, std::ostre
     s.responseTime = d.scalarOr("responseTime", 2e-5, Range::positive());
     s.dragTime = d.scalarOr("dragTime", 0.0, Range::nonNegative());
     s.stressTolerance = d.scalarOr("stressTolerance", 0.1, Range::open(0.0, 1.0));
-    s.kineticEnergyThreshold = d.scalarOr("kineticEnergyThreshold", 1e-5, Range::positive());
+    s.kineticEnergyThreshold = d.scalarOr("kineticEnergyThreshold", 1e-4, Range::positive());
     s.checkInterval = d.scalarOr("checkInterval", 1e-4, Range::positive());
     s.maxTime = d.scalarOr("maxTime", 0.2, Range::positive());
     s.binary = d.choiceOr("writeFormat", "binary", {"binary", "ascii"}) == "binary";
