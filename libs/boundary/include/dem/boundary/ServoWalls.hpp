@@ -6,12 +6,15 @@
 ///   f = max(0, k_n h - gamma_n dg/dt),  h = overlap with the wall plane, m_eff = m  [N].
 ///
 /// The servo corrects the error of the stress <sigma>, averaged over the response time T so that
-/// single collisions do not count, with the stiffness of the wall's contacts:
-///   u = (sigma_target - <sigma>) A / (N k_n T'),  T' = T clamp(<sigma>/sigma_target, 0.01, 1),
-///   |u| <= maxSpeed,
-/// with A the wall area and N the number of grains touching the two walls (half their sum): a
-/// stiff, jammed packing is approached without overshooting, and a loose one (low stress, short T')
-/// is compressed at up to maxSpeed.
+/// single collisions do not count, at the modulus the packing shows: each axis' walls move at
+///   u = (L/2) (sigma_target - <sigma>) / (M T),  |u| <= maxSpeed,
+/// so that the error would vanish in one response time. M = -d<sigma>/d(strain) is measured
+/// along the axis over every response time (the secant of the last step), and kept between
+/// 1e-3 and 1 times the stiffness of the wall contacts alone, N k_n L / A (N the grains touching
+/// the two walls, A the wall area), which is also its value until it has been measured. A loose
+/// packing (soft, or with no measured modulus yet) is compressed at up to maxSpeed; near jamming,
+/// where the packing is far softer than its wall contacts, the walls still close in at a useful
+/// rate; a jammed, stiff packing is approached without overshooting.
 
 #include "dem/core/ParticleArrays.hpp"
 
@@ -104,20 +107,39 @@ struct ServoWalls {
     void move(double dt) {
         double const weight = std::min(1.0, dt / responseTime);
         for (int a = 0; a < 3; ++a) {
+            auto const k = static_cast<std::size_t>(a);
             double const sigma = stress(a);
             smoothedStress[a] += weight * (sigma - smoothedStress[a]);
-            if (!holding[static_cast<std::size_t>(a)] && smoothedStress[a] >= targetStress) holding[static_cast<std::size_t>(a)] = true;
-            double const touching =
-                std::max(1.0, 0.5 * (wallContacts[static_cast<std::size_t>(2 * a)] + wallContacts[static_cast<std::size_t>(2 * a + 1)]));
-            // A loose packing (low stress) is far from jamming: the response time shrinks with the stress.
-            double const response = responseTime * std::clamp(smoothedStress[a] / targetStress, 0.01, 1.0);
-            double const u = std::clamp((targetStress - smoothedStress[a]) * area(a) / (touching * stiffness * response),
-                                        -maxSpeed, maxSpeed);
+            if (!holding[k] && smoothedStress[a] >= targetStress) holding[k] = true;
+            double const touching = std::max(1.0, 0.5 * (wallContacts[2 * k] + wallContacts[2 * k + 1]));
+            double const length = upper[a] - lower[a];
+            // The packing's modulus along the axis, -d<sigma>/d(strain), measured over each response
+            // time and bounded by the stiffness of the wall contacts alone (the stiffest it can be).
+            double const contactModulus = touching * stiffness * length / area(a);
+            sinceUpdate[k] += dt;
+            if (sinceUpdate[k] >= responseTime) {
+                double const strain = (referenceLength[k] - length) / length;
+                if (referenceLength[k] > 0.0 && std::abs(strain) > 0.0) {
+                    double const measured = (smoothedStress[a] - referenceStress[k]) / strain;
+                    if (measured > 0.0) modulus[k] = std::clamp(measured, 1e-3 * contactModulus, contactModulus);
+                }
+                referenceLength[k] = length;
+                referenceStress[k] = smoothedStress[a];
+                sinceUpdate[k] = 0.0;
+            }
+            double const m = modulus[k] > 0.0 ? modulus[k] : contactModulus;
+            // Strain rate that removes the stress error in one response time, at the measured modulus.
+            double const u = std::clamp(0.5 * length * (targetStress - smoothedStress[a]) / (m * responseTime), -maxSpeed, maxSpeed);
             speed[a] = u;
             lower[a] += u * dt;
             upper[a] -= u * dt;
         }
     }
+
+    std::array<double, 3> modulus{};          ///< measured modulus per axis [Pa], 0 until measured
+    std::array<double, 3> referenceLength{};  ///< box length at the last modulus update [m]
+    std::array<double, 3> referenceStress{};  ///< smoothed stress then [Pa]
+    std::array<double, 3> sinceUpdate{};      ///< time since [s]
 };
 
 }  // namespace dem::boundary
