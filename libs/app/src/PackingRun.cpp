@@ -101,7 +101,8 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
                          " m at its narrowest) is narrower than two grains; raise nGrains or change boxShape");
     }
     log << "packGenerator: " << s.grains << " grains, d in [" << s.dMin << ", " << s.dMax << "] m uniform by volume, seed "
-        << s.seed << "; box " << lengths.transpose() << " m at packing fraction " << s.initialPackingFraction << "\n";
+        << s.seed << "; box " << lengths.transpose() << " m at packing fraction " << s.initialPackingFraction << "\n"
+        << std::flush;
 
     solver::Scene scene;
     scene.particles = setup::randomPlacement(diameters, Eigen::Vector3d::Zero(), lengths, random);
@@ -109,8 +110,18 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     log << "Random placement done in "
         << std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count() << " s\n";
     Eigen::Vector3d boxUpper = lengths;
+    auto lastLine = std::chrono::steady_clock::now();
+    auto const geometricProgress = [&](setup::GeometricCompactionResult const& r) {
+        auto const now = std::chrono::steady_clock::now();
+        if (options.quiet || std::chrono::duration<double>(now - lastLine).count() < 5.0) return;
+        lastLine = now;
+        char line[200];
+        std::snprintf(line, sizeof line, "geometric start: packing fraction %.4f after %d inflations, %d sweeps, wall %.0f s\n",
+                      r.packingFraction, r.inflations, r.projections, std::chrono::duration<double>(now - wallStart).count());
+        log << line << std::flush;
+    };
     auto const geometric = setup::compactGeometrically(scene.particles, Eigen::Vector3d::Zero(), boxUpper,
-                                                       s.geometricPackingFraction, s.geometricTolerance);
+                                                       s.geometricPackingFraction, s.geometricTolerance, geometricProgress);
     {
         char line[300];
         std::snprintf(line, sizeof line,

@@ -49,7 +49,8 @@ double projectionSweep(ParticleArrays& p, neighbour::VerletList const& list, Eig
 }  // namespace
 
 GeometricCompactionResult compactGeometrically(ParticleArrays& p, Eigen::Vector3d const& lower, Eigen::Vector3d& upper,
-                                               double targetFraction, double overlapTolerance) {
+                                               double targetFraction, double overlapTolerance,
+                                               GeometricProgress const& progress) {
     GeometricCompactionResult result;
     if (p.empty()) return result;
     double solid = 0.0;
@@ -91,6 +92,10 @@ GeometricCompactionResult compactGeometrically(ParticleArrays& p, Eigen::Vector3
             p.position = inflated.position;
             scale = trial;
             ++result.inflations;
+            if (progress) {
+                result.packingFraction = solid * scale * scale * scale / volume;
+                progress(result);
+            }
             growth = std::min(0.02, growth * 1.5);
         } else {
             p.position = saved;

@@ -14,6 +14,8 @@
 
 #include <Eigen/Core>
 
+#include <functional>
+
 namespace dem::setup {
 
 struct GeometricCompactionResult {
@@ -24,9 +26,13 @@ struct GeometricCompactionResult {
     bool jammed = false;           ///< stopped because inflation no longer relaxed
 };
 
+/// Called after each accepted inflation with the packing fraction reached (for progress lines).
+using GeometricProgress = std::function<void(GeometricCompactionResult const&)>;
+
 /// Compact p inside the box [lower, upper] (both updated: the box shrinks about `lower`).
 /// overlapTolerance: the largest overlap over d_min accepted after a projection.
 GeometricCompactionResult compactGeometrically(ParticleArrays& p, Eigen::Vector3d const& lower, Eigen::Vector3d& upper,
-                                               double targetFraction, double overlapTolerance = 1e-4);
+                                               double targetFraction, double overlapTolerance = 1e-4,
+                                               GeometricProgress const& progress = {});
 
 }  // namespace dem::setup
