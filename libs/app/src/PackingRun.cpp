@@ -144,6 +144,7 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     walls.maxSpeed = s.wallSpeed;
     walls.responseTime = s.responseTime;
     walls.dragTime = s.dragTime;
+    walls.deadband = 0.5 * s.stressTolerance;
 
     solver::RunControl rc;
     rc.deltaT = s.deltaT;

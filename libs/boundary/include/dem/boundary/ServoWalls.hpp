@@ -40,6 +40,9 @@ struct ServoWalls {
     /// numerical aid that drains the kinetic energy the moving walls inject, so that the packing
     /// reaches its static state sooner; a static packing does not depend on it.
     double dragTime = 0.0;       ///< [s]
+    /// Relative stress error within which the walls stand still, so that they stop feeding the
+    /// packing energy once it holds the target (0: always corrected).
+    double deadband = 0.0;
 
     std::array<bool, 3> holding{};         ///< the axis has reached its target once
     Eigen::Vector3d smoothedStress = Eigen::Vector3d::Zero();  ///< stress averaged over T [Pa]
@@ -129,7 +132,10 @@ struct ServoWalls {
             }
             double const m = modulus[k] > 0.0 ? modulus[k] : contactModulus;
             // Strain rate that removes the stress error in one response time, at the measured modulus.
-            double const u = std::clamp(0.5 * length * (targetStress - smoothedStress[a]) / (m * responseTime), -maxSpeed, maxSpeed);
+            double const error = targetStress - smoothedStress[a];
+            double const u = std::abs(error) <= deadband * targetStress
+                                 ? 0.0  // close enough: the walls stand still and the packing comes to rest
+                                 : std::clamp(0.5 * length * error / (m * responseTime), -maxSpeed, maxSpeed);
             speed[a] = u;
             lower[a] += u * dt;
             upper[a] -= u * dt;
