@@ -17,6 +17,8 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cctype>
+#include <cstdint>
+#include <iterator>
 #include <fstream>
 #include <new>
 #include <regex>
@@ -189,6 +191,57 @@ std::string vtkFileType(std::filesystem::path const& file) {
     return std::regex_search(head, match, tag) ? match[1].str() : std::string();
 }
 
+/// Checks the size headers of raw appended data against the file, before VTK allocates what they
+/// declare: a damaged block header would otherwise ask for terabytes (found by fuzz/). Each
+/// array's header must lie inside the appended section, its compressed blocks must fit in what
+/// follows, and no block may inflate beyond zlib's largest ratio (about 1032:1).
+void checkAppendedSizes(std::filesystem::path const& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::string const text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t const appended = text.find("<AppendedData");
+    if (appended == std::string::npos) return;
+    std::size_t const underscore = text.find('_', appended);
+    if (underscore == std::string::npos) return;  // VTK reports this itself
+    std::string_view const head(text.data(), appended);
+    std::size_t const tagEnd = text.find('>', appended);
+    if (tagEnd == std::string::npos || tagEnd > underscore) return;
+    if (std::string_view(text).substr(appended, tagEnd - appended).find("encoding=\"raw\"") == std::string_view::npos) {
+        return;  // base64: VTK decodes and checks it
+    }
+    bool const wide = head.find("header_type=\"UInt64\"") != std::string_view::npos;
+    bool const compressed = head.find("compressor=\"vtkZLibDataCompressor\"") != std::string_view::npos;
+    std::size_t const base = underscore + 1, end = text.size();
+    std::size_t const word = wide ? 8 : 4;
+    auto number = [&](std::size_t at) -> std::uint64_t {
+        std::uint64_t v = 0;
+        for (std::size_t k = 0; k < word; ++k) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(text[at + k])) << (8 * k);
+        return v;
+    };
+    static std::regex const offsetAttribute(R"re(offset\s*=\s*"(\d{1,18})")re");
+    auto damaged = [&] { fail(file, "cannot read file (not a VTK XML PolyData file or truncated); a data block declares an impossible size (the file is damaged or cut short)"); };
+    for (std::cregex_iterator m(head.data(), head.data() + head.size(), offsetAttribute), last; m != last; ++m) {
+        std::uint64_t const offset = std::stoull((*m)[1].str());
+        if (offset > end - base) damaged();
+        std::size_t at = base + static_cast<std::size_t>(offset);
+        if (!compressed) {
+            if (end - at < word || number(at) > end - at - word) damaged();
+            continue;
+        }
+        if (end - at < 3 * word) damaged();
+        std::uint64_t const blocks = number(at), blockSize = number(at + word), lastSize = number(at + 2 * word);
+        at += 3 * word;
+        if (blocks > (end - at) / word || lastSize > blockSize) damaged();
+        std::uint64_t room = end - at - blocks * word;
+        for (std::uint64_t b = 0; b < blocks; ++b, at += word) {
+            std::uint64_t const size = number(at);
+            // Every block inflates to blockSize but the last, which inflates to lastSize (0: full).
+            std::uint64_t const inflated = b + 1 == blocks && lastSize != 0 ? lastSize : blockSize;
+            if (size > room || inflated > 1032 * size + 1024) damaged();
+            room -= size;
+        }
+    }
+}
+
 }  // namespace
 
 vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
@@ -196,6 +249,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
     if (!type.empty() && type != "PolyData") {
         fail(file, "cannot read file (it is VTK XML " + type + ", expected PolyData)");
     }
+    checkAppendedSizes(file);
     silenceVtkConsole();
     VtkDiagnostics diagnostics;
     auto command = observerOf(diagnostics);
@@ -210,9 +264,9 @@ vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
     } catch (std::bad_alloc const&) {
         // A damaged binary file: a block header (or an array's size) promises more data than
         // memory holds, and VTK allocates it before it finds the data missing (found by fuzz/).
-        fail(file, "cannot read file (a data block declares an impossible size: the file is damaged)");
+        fail(file, "cannot read file (not a VTK XML PolyData file or truncated); a data block declares an impossible size (the file is damaged or cut short)");
     } catch (std::length_error const&) {
-        fail(file, "cannot read file (a data block declares an impossible size: the file is damaged)");
+        fail(file, "cannot read file (not a VTK XML PolyData file or truncated); a data block declares an impossible size (the file is damaged or cut short)");
     }
     vtkPolyData* output = reader->GetOutput();
     if (diagnostics.errors > 0 || reader->GetErrorCode() != 0 || !output) {
