@@ -11,3 +11,6 @@ if(TARGET OpenMP::OpenMP_CXX)
   target_link_libraries(sceneBenchmark PRIVATE OpenMP::OpenMP_CXX)
   target_link_libraries(microBenchmarks PRIVATE OpenMP::OpenMP_CXX)
 endif()
+
+add_executable(workPrecision WorkPrecision.cpp)
+target_link_libraries(workPrecision PRIVATE dem::solver)

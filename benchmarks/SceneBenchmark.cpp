@@ -7,7 +7,9 @@
 // hand or by etc/benchmark/compareLammps.
 //
 //   sceneBenchmark [--law dry|wet|both] [--steps N] [--develop N] [--repeat N] [--threads N]
-//                  [--mobile N] [--write-lammps FILE] [--no-sort]
+//                  [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged]
+// (--lagged: the dashpots see v_{n+1/2} instead of the predicted v_{n+1}; --no-sort: grains are
+// not sorted in space at rebuilds)
 
 #include "ChuteScene.hpp"
 
@@ -44,6 +46,7 @@ struct Options {
     Index mobile = 19600;
     std::string lammps;
     bool sort = true;
+    bool lagged = false;
 };
 
 double peakRssBytes() {
@@ -113,6 +116,7 @@ void benchmark(char const* name, Options const& o) {
     control.deltaT = bench::dt;
     control.skin = bench::skin;
     control.endStep = o.develop;
+    if (o.lagged) control.dampingVelocity = integrate::DampingVelocity::lagged;
     // Develop: contacts, bridges and rebuilds of a sheared, agitated pile.
     {
         solver::TimeLoop<Law> loop(law, control, scene);
@@ -191,9 +195,10 @@ int main(int argc, char** argv) {
         else if (arg == "--mobile") o.mobile = std::stoll(next());
         else if (arg == "--write-lammps") o.lammps = next();
         else if (arg == "--no-sort") o.sort = false;
+        else if (arg == "--lagged") o.lagged = true;
         else {
             std::cerr << "usage: sceneBenchmark [--law dry|wet|both] [--steps N] [--develop N] [--repeat N] [--threads N]"
-                         " [--mobile N] [--write-lammps FILE] [--no-sort]\n";
+                         " [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged]\n";
             return 2;
         }
     }

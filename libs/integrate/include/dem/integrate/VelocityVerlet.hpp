@@ -56,7 +56,9 @@ struct VelocityVerlet {
     /// predicted damping velocities (only when dampingVelocity is predicted: the lagged ones are
     /// p.velocity itself, nothing is copied) and the cleared force and torque accumulators, in one
     /// sweep over the grains. The arithmetic of each grain is that of the separate passes, so the
-    /// result is the same bit for bit. The buffers must have p's size.
+    /// result is the same bit for bit. The buffers must have p's size. One thread: the pass is
+    /// bound by memory traffic, and a second parallel region per step costs more than it saves
+    /// wherever the cores are shared (measured, README "Performance").
     void beginStep(ParticleArrays& p, double dt, Box const& box, Eigen::Matrix3Xd& velocity,
                    Eigen::Matrix3Xd& angularVelocity) const {
         double const half = 0.5 * dt;
@@ -74,9 +76,6 @@ struct VelocityVerlet {
         double const* const im = p.invMass.data();
         double const* const ii = p.invInertia.data();
         std::uint8_t const* const fixed = p.fixed.data();
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) if (n > 4096)
-#endif
         for (Index i = 0; i < n; ++i) {
             Index const a = 3 * i;
             if (fixed[i] == 0) {
@@ -120,9 +119,6 @@ struct VelocityVerlet {
         double const* const ii = p.invInertia.data();
         std::uint8_t const* const fixed = p.fixed.data();
         double const g[3] = {gravity.x(), gravity.y(), gravity.z()};
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) if (n > 4096)
-#endif
         for (Index i = 0; i < n; ++i) {
             if (fixed[i] != 0) continue;
             Index const a = 3 * i;
