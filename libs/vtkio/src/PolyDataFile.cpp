@@ -16,6 +16,8 @@
 #include <vtkOutputWindow.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <iterator>
@@ -195,9 +197,44 @@ std::string vtkFileType(std::filesystem::path const& file) {
 /// declare: a damaged block header would otherwise ask for terabytes (found by fuzz/). Each
 /// array's header must lie inside the appended section, its compressed blocks must fit in what
 /// follows, and no block may inflate beyond zlib's largest ratio (about 1032:1).
-void checkAppendedSizes(std::filesystem::path const& file) {
+/// Every DataArray must name one of the types VTK's XML reader knows: with another ("Int28",
+/// found by fuzz/) or none, VTK 9.1 creates no array and dereferences it (a SIGSEGV).
+void checkArrayTypes(std::filesystem::path const& file, std::string_view head) {
+    static std::regex const dataArray(R"re(<DataArray\b[^>]*>)re");
+    static std::regex const typeAttribute(R"re(\stype\s*=\s*"([^"]*)")re");
+    static std::array<std::string_view, 11> const known = {"Int8",   "UInt8",  "Int16",   "UInt16",  "Int32", "UInt32",
+                                                            "Int64",  "UInt64", "Float32", "Float64", "String"};
+    for (std::cregex_iterator m(head.data(), head.data() + head.size(), dataArray), last; m != last; ++m) {
+        std::cmatch type;
+        std::string const tag = m->str();
+        std::string const name = [&] {
+            static std::regex const nameAttribute(R"re(\sName\s*=\s*"([^"]*)")re");
+            std::smatch n;
+            return std::regex_search(tag, n, nameAttribute) ? "'" + n[1].str() + "'" : std::string("without a Name");
+        }();
+        if (!std::regex_search(tag.c_str(), type, typeAttribute)) {
+            fail(file, "cannot read file (not a VTK XML PolyData file or truncated); DataArray " + name + " has no type");
+        }
+        if (std::find(known.begin(), known.end(), std::string_view(type[1].first, static_cast<std::size_t>(type[1].length()))) ==
+            known.end()) {
+            fail(file, "cannot read file (not a VTK XML PolyData file or truncated); DataArray " + name + " has unknown type '" +
+                           type[1].str() + "'");
+        }
+    }
+}
+
+void checkAppendedSizes(std::filesystem::path const& file, std::string const& text);
+
+/// The checks VTK does not do before it trusts a file (checkArrayTypes, checkAppendedSizes).
+void checkBeforeVtk(std::filesystem::path const& file) {
     std::ifstream in(file, std::ios::binary);
     std::string const text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t const appended = text.find("<AppendedData");
+    checkArrayTypes(file, std::string_view(text).substr(0, appended));
+    checkAppendedSizes(file, text);
+}
+
+void checkAppendedSizes(std::filesystem::path const& file, std::string const& text) {
     std::size_t const appended = text.find("<AppendedData");
     if (appended == std::string::npos) return;
     std::size_t const underscore = text.find('_', appended);
@@ -249,7 +286,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
     if (!type.empty() && type != "PolyData") {
         fail(file, "cannot read file (it is VTK XML " + type + ", expected PolyData)");
     }
-    checkAppendedSizes(file);
+    checkBeforeVtk(file);
     silenceVtkConsole();
     VtkDiagnostics diagnostics;
     auto command = observerOf(diagnostics);
