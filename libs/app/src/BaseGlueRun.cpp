@@ -3,6 +3,7 @@
 #include "dem/app/CaseSettings.hpp"
 #include "dem/app/ContactLawSelection.hpp"
 #include "dem/app/SceneIO.hpp"
+#include "dem/core/SampleMeans.hpp"
 #include "dem/caseio/InputError.hpp"
 #include "dem/neighbour/VerletList.hpp"
 #include "dem/setup/RoughBase.hpp"
@@ -156,7 +157,7 @@ int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostrea
     p.setDensity(granular.density);
     scene.box = box;
     scene.gravity = boundary::Gravity::inclined(gravity.magnitude, 0.0);  // perpendicular to the base
-    CapillaryProperties const capillary = readCapillaryProperties(run, meanDiameter(p), log);
+    CapillaryProperties const capillary = readCapillaryProperties(run, sampleMeans(p).meanDiameter, log);
 
     ControlSettings control;
     if (run.hasSystemDict("controlDict")) {

@@ -3,6 +3,7 @@
 #include "dem/app/CaseSettings.hpp"
 #include "dem/app/ContactLawSelection.hpp"
 #include "dem/app/SceneIO.hpp"
+#include "dem/core/SampleMeans.hpp"
 #include "dem/app/StabilityReport.hpp"
 #include "dem/caseio/AtomicFile.hpp"
 #include "dem/caseio/InputError.hpp"
@@ -184,7 +185,7 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
     auto& p = scene.particles;
     p.setDensity(granular.density);
     scene.gravity = boundary::Gravity::inclined(gravity.magnitude, gravity.inclination);
-    double const dMean = meanDiameter(p);
+    double const dMean = sampleMeans(p).meanDiameter;
     CapillaryProperties const capillary = readCapillaryProperties(run, dMean, log);
     double const dt = control.deltaT;
 

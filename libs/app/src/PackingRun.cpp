@@ -3,6 +3,7 @@
 #include "dem/app/CaseSettings.hpp"
 #include "dem/app/ContactLawSelection.hpp"
 #include "dem/app/SceneIO.hpp"
+#include "dem/core/SampleMeans.hpp"
 #include "dem/boundary/ServoWalls.hpp"
 #include "dem/caseio/AtomicFile.hpp"
 #include "dem/caseio/InputError.hpp"
@@ -231,7 +232,7 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     report.set("compactionFriction", s.compactionFriction);
     report.set("boxMin", Eigen::Vector3d(lower));
     report.set("boxMax", Eigen::Vector3d(upper));
-    report.set("meanDiameter", meanDiameter(p));
+    report.set("meanDiameter", sampleMeans(p).meanDiameter);
     report.set("simulatedTime", simulated);
     report.set("steps", static_cast<std::int64_t>(steps));
     report.set("wallClockTime", wallSeconds);

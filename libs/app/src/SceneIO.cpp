@@ -14,18 +14,6 @@ namespace dem::app {
 
 namespace fs = std::filesystem;
 
-double meanDiameter(ParticleArrays const& p) {
-    double sum = 0.0;
-    Index count = 0;
-    for (Index i = 0; i < p.size(); ++i) {
-        if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
-        sum += 2.0 * p.radius[i];
-        ++count;
-    }
-    if (count == 0) return p.size() > 0 ? 2.0 * p.radius.mean() : 0.0;
-    return sum / static_cast<double>(count);
-}
-
 solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::ostream& log) {
     fs::path const particlesFile = folder.path / "particles.vtp";
     if (!fs::exists(particlesFile)) {
@@ -46,6 +34,7 @@ solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::o
     }
     auto& p = scene.particles;
     if (p.empty()) throw caseio::InputError(folder.name + "/particles.vtp: holds no grains");
+    if (p.mobileCount() == 0) throw caseio::InputError(folder.name + "/particles.vtp: every grain is fixed; nothing can flow");
 
     // Fixed grains never move: a velocity in the file is ignored, and said so.
     Index movingFixed = 0;

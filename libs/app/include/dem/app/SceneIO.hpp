@@ -17,9 +17,6 @@ namespace dem::app {
 /// Checks that every pair names two grains of the particles file. Masses are not set.
 solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::ostream& log);
 
-/// Number-mean diameter of the mobile grains (all grains when none is mobile) [m].
-double meanDiameter(ParticleArrays const& p);
-
 /// Writes each frame as a time folder of the case.
 class TimeFolderWriter {
 public:

@@ -5,17 +5,12 @@
 /// energies by <m> g <d> / 2.
 
 #include "dem/core/ParticleArrays.hpp"
+#include "dem/core/SampleMeans.hpp"
 
 namespace dem::post {
 
-struct SampleMeans {
-    Index mobileGrains = 0;   ///< grains with fixed == 0
-    double meanDiameter = 0;  ///< <d> = mean of 2R over the mobile grains [m]
-    double meanMass = 0;      ///< <m> = mean of p.mass over the mobile grains [kg] (0 if masses are unset)
-};
-
-/// The number means over the mobile grains of p. std::invalid_argument if p has no mobile grain.
-SampleMeans sampleMeans(ParticleArrays const& p);
+using dem::SampleMeans;
+using dem::sampleMeans;
 
 /// sqrt(g <d>), the velocity unit [m/s].
 double velocityUnit(double gravity, SampleMeans const& means);
