@@ -1,6 +1,6 @@
 // Run time against error (physics.md 6b): the head-on damped binary collisions (small-small,
 // small-large, large-large pairs, 40 onset phases each, error against the exact restitution of
-// the force-clamped spring-dashpot) and a small flowing chute (wet, from one developed state,
+// the force-clamped spring-dashpot: mean and largest |e - e_exact|, and the signed mean bias) and a small flowing chute (wet, from one developed state,
 // error of the mean kinetic energy per grain over a fixed physical time against a dt0/16
 // reference), at dt0, dt0/2, dt0/4, dt0/8, with the predicted and with the lagged dashpot
 // velocity. Cost: wall seconds per simulated second (collisions: steps per collision). Writes
@@ -29,6 +29,7 @@ using namespace dem;
 using Clock = std::chrono::steady_clock;
 
 struct CollisionError {
+    double bias = 0.0;  ///< mean of e - e_exact over the phases (physics.md 4.1's "mean bias")
     double mean = 0.0, max = 0.0, steps = 0.0;
 };
 
@@ -71,6 +72,7 @@ CollisionError collisions(double ri, double rj, double dt, integrate::DampingVel
         }
         double const after = (p.velocity(0, 1) - p.velocity(0, 0)) / v0;  // e = separation speed / approach speed
         double const err = std::abs(after - exact);
+        e.bias += (after - exact) / phases;
         e.mean += err / phases;
         e.max = std::max(e.max, err);
         e.steps += static_cast<double>(steps) / phases;
@@ -130,7 +132,8 @@ int main(int argc, char** argv) {
          "# e_exact the force-clamped restitution. Flow: wet chute, %lld mobile grains, %.3g s of flow from one\n"
          "# developed state, time-averaged KE per grain against the dt0/16 run (same damping mode).\n",
          bench::dt, static_cast<long long>(mobile), static_cast<double>(flowSteps) * bench::dt);
-    both("# damping divisor dt ss_mean ss_max sl_mean sl_max ll_mean ll_max ss_steps flow_relErr flow_wall_per_sim_s\n");
+    both("# damping divisor dt ss_mean ss_max sl_mean sl_max ll_mean ll_max ss_steps flow_relErr flow_wall_per_sim_s"
+         " ss_bias sl_bias ll_bias\n");
 
     bench::ChuteSpec spec;
     spec.mobile = mobile;
@@ -158,8 +161,9 @@ int main(int argc, char** argv) {
             auto const sl = collisions(0.4e-3, 0.8e-3, dt, damping);
             auto const ll = collisions(0.8e-3, 0.8e-3, dt, damping);
             auto const f = flow(scene, dt, flowSteps * divisor, damping);
-            both("%s %d %.4g %.3e %.3e %.3e %.3e %.3e %.3e %.1f %.3e %.4g\n", name, divisor, dt, ss.mean, ss.max, sl.mean, sl.max,
-                 ll.mean, ll.max, ss.steps, std::abs(f.meanKE - reference) / reference, f.wallPerSimSecond);
+            both("%s %d %.4g %.3e %.3e %.3e %.3e %.3e %.3e %.1f %.3e %.4g %.3e %.3e %.3e\n", name, divisor, dt, ss.mean, ss.max,
+                 sl.mean, sl.max, ll.mean, ll.max, ss.steps, std::abs(f.meanKE - reference) / reference, f.wallPerSimSecond,
+                 ss.bias, sl.bias, ll.bias);
             std::fflush(table);
         }
         both("\n\n");

@@ -6,14 +6,14 @@ set output outfile
 set multiplot layout 1, 2
 set logscale xy
 set grid
-set key top right
+set key bottom left
 set xlabel "steps per small-small collision"
-set ylabel "mean |e - e_exact|"
+set ylabel "error in e (40 onset phases)"
 set title "binary collisions (dt0/1, /2, /4, /8)"
-plot datafile index 0 using 10:4 with linespoints title "ss, predicted", \
-     datafile index 0 using 10:6 with linespoints title "sl, predicted", \
-     datafile index 1 using 10:4 with linespoints title "ss, lagged", \
-     datafile index 1 using 10:6 with linespoints title "sl, lagged"
+plot datafile index 0 using 10:4 with linespoints title "ss mean |e - e_{exact}|, predicted", \
+     datafile index 1 using 10:4 with linespoints title "ss mean |e - e_{exact}|, lagged", \
+     datafile index 0 using 10:(abs($13)) with linespoints title "ss |mean bias|, predicted", \
+     datafile index 1 using 10:(abs($13)) with linespoints title "ss |mean bias|, lagged"
 set xlabel "wall seconds per simulated second"
 set ylabel "relative error of the mean KE (against dt0/16)"
 set title "small wet chute"
