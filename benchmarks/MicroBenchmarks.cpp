@@ -80,9 +80,18 @@ void integrator(benchmark::State& state) {
     p.torque *= 1e-12;
     integrate::VelocityVerlet vv;
     Eigen::Matrix3Xd v, w;
+    boundary::Gravity const none{};
+    // The passes of the first engine's step: firstHalf, wrap, the damping velocities (copies),
+    // cleared accumulators, gravity, secondHalf (the pair forces left out).
     for (auto _ : state) {
         vv.firstHalf(p, 1e-12);
+        for (Index i = 0; i < p.size(); ++i) p.position.col(i) = s.box.wrap(p.position.col(i));
         vv.dampingVelocities(p, 1e-12, v, w);
+        Eigen::Matrix3Xd const f = p.force, t = p.torque;  // keep the test forces (not part of the step)
+        p.clearForces();
+        p.force = f;
+        p.torque = t;
+        none.apply(p);
         vv.secondHalf(p, 1e-12);
         benchmark::ClobberMemory();
     }
@@ -93,11 +102,18 @@ void integrator(benchmark::State& state) {
 void integratorFused(benchmark::State& state) {
     solver::Scene s = developed<contact::DryContact>();
     auto& p = s.particles;
+    p.force.setRandom();
+    p.torque.setRandom();
+    p.force *= 1e-6;
+    p.torque *= 1e-12;
     integrate::VelocityVerlet vv;
     Eigen::Matrix3Xd v(3, p.size()), w(3, p.size());
     Eigen::Vector3d const g(0.0, 0.0, 0.0);
     for (auto _ : state) {
+        Eigen::Matrix3Xd const f = p.force, t = p.torque;  // as above
         vv.beginStep(p, 1e-12, s.box, v, w);
+        p.force = f;
+        p.torque = t;
         vv.endStep(p, 1e-12, g);
         benchmark::ClobberMemory();
     }

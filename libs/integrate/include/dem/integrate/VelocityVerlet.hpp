@@ -66,16 +66,16 @@ struct VelocityVerlet {
         bool const px = box.periodicX(), py = box.periodicY();
         double const lx = box.periodX, ly = box.periodY;
         Index const n = p.size();
-        double* const x = p.position.data();
-        double* const v = p.velocity.data();
-        double* const w = p.angularVelocity.data();
-        double* const f = p.force.data();
-        double* const t = p.torque.data();
-        double* const vs = predict ? velocity.data() : nullptr;
-        double* const ws = predict ? angularVelocity.data() : nullptr;
-        double const* const im = p.invMass.data();
-        double const* const ii = p.invInertia.data();
-        std::uint8_t const* const fixed = p.fixed.data();
+        double* __restrict__ const x = p.position.data();
+        double* __restrict__ const v = p.velocity.data();
+        double* __restrict__ const w = p.angularVelocity.data();
+        double* __restrict__ const f = p.force.data();
+        double* __restrict__ const t = p.torque.data();
+        double* __restrict__ const vs = predict ? velocity.data() : nullptr;
+        double* __restrict__ const ws = predict ? angularVelocity.data() : nullptr;
+        double const* __restrict__ const im = p.invMass.data();
+        double const* __restrict__ const ii = p.invInertia.data();
+        std::uint8_t const* __restrict__ const fixed = p.fixed.data();
         for (Index i = 0; i < n; ++i) {
             Index const a = 3 * i;
             if (fixed[i] == 0) {
@@ -110,14 +110,14 @@ struct VelocityVerlet {
     void endStep(ParticleArrays& p, double dt, Eigen::Vector3d const& gravity) const {
         double const half = 0.5 * dt;
         Index const n = p.size();
-        double* const v = p.velocity.data();
-        double* const w = p.angularVelocity.data();
-        double* const f = p.force.data();
-        double const* const t = p.torque.data();
-        double const* const m = p.mass.data();
-        double const* const im = p.invMass.data();
-        double const* const ii = p.invInertia.data();
-        std::uint8_t const* const fixed = p.fixed.data();
+        double* __restrict__ const v = p.velocity.data();
+        double* __restrict__ const w = p.angularVelocity.data();
+        double* __restrict__ const f = p.force.data();
+        double const* __restrict__ const t = p.torque.data();
+        double const* __restrict__ const m = p.mass.data();
+        double const* __restrict__ const im = p.invMass.data();
+        double const* __restrict__ const ii = p.invInertia.data();
+        std::uint8_t const* __restrict__ const fixed = p.fixed.data();
         double const g[3] = {gravity.x(), gravity.y(), gravity.z()};
         for (Index i = 0; i < n; ++i) {
             if (fixed[i] != 0) continue;
