@@ -95,6 +95,7 @@ ControlSettings readControl(caseio::CaseDirectory const& run, std::ostream& log)
     c.progressInterval = d.scalarOr("progressInterval", 5.0, Range::nonNegative());
     c.maxOverlap = d.scalarOr("maxOverlap", 0.05, Range::positive());
     c.maxStepTravel = d.scalarOr("maxStepTravel", 0.02, Range::positive());
+    c.maxEnergyGain = d.scalarOr("maxEnergyGain", 2.0, Range::nonNegative());
     d.warnUnknown(log, {"application"});
     return c;
 }

@@ -229,6 +229,7 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
     rc.skin = control.skinFactor * 2.0 * p.radius.minCoeff();
     rc.maxOverlapRatio = control.maxOverlap;
     rc.maxStepTravel = control.maxStepTravel;
+    rc.maxEnergyGain = control.maxEnergyGain;
 
     Index const mobile = p.mobileCount();
     log << "Grains: " << p.size() << " (" << mobile << " mobile, " << p.size() - mobile << " fixed), <d> = " << dMean

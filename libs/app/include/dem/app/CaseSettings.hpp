@@ -60,6 +60,7 @@ struct ControlSettings {
     double progressInterval = 5.0;         ///< wall seconds between progress lines
     double maxOverlap = 0.05;              ///< failure: overlap / smaller radius
     double maxStepTravel = 0.02;           ///< failure: |v| dt / smallest radius
+    double maxEnergyGain = 2.0;            ///< failure: energy created beyond gravity's work / (N <m> g <d>/2)
 };
 
 GranularProperties readGranularProperties(caseio::CaseDirectory const& run, std::ostream& log);

@@ -18,6 +18,7 @@ struct RunControl {
     // Failure checks (physics.md section 6; robustness): a run that breaks stops, with a reason.
     double maxOverlapRatio = 0.05;   ///< largest allowed overlap over the smaller radius
     double maxStepTravel = 0.02;     ///< largest allowed |v| dt over the smallest radius
+    double maxEnergyGain = 2.0;      ///< largest kinetic energy created beyond gravity's work, in N <m> g <d>/2 (0: off)
     Index checkEvery = 100;          ///< steps between the finiteness and speed checks
 };
 

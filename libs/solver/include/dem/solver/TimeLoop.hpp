@@ -164,7 +164,10 @@ public:
         ++scene_.step;
         timed(checksPhase, [&] {
             checkOverlap();
-            if (control_.checkEvery > 0 && scene_.step % control_.checkEvery == 0) checkState();
+            if (control_.checkEvery > 0 && scene_.step % control_.checkEvery == 0) {
+                checkState();
+                checkEnergy();
+            }
         });
     }
 
@@ -330,6 +333,38 @@ private:
         }
     }
 
+    /// Runaway energy: the mechanical energy less the work of gravity, E = KE + KE_rot - W_g,
+    /// never grows in a dissipative scene, except by the little that elastic and capillary energy
+    /// release. W_g accumulates the power sum m g.v by the trapezoidal rule over the checks.
+    /// A growth of E beyond maxEnergyGain x N <m> g <d> / 2 since its lowest value is a failure.
+    void checkEnergy() {
+        auto const& p = scene_.particles;
+        double kinetic = 0.0, power = 0.0;
+        for (Index i = 0; i < p.size(); ++i) {
+            if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
+            double const inertia = 0.4 * p.mass[i] * p.radius[i] * p.radius[i];
+            kinetic += 0.5 * p.mass[i] * p.velocity.col(i).squaredNorm() + 0.5 * inertia * p.angularVelocity.col(i).squaredNorm();
+            power += p.mass[i] * scene_.gravity.acceleration.dot(p.velocity.col(i));
+        }
+        if (energyChecks_ > 0) {
+            gravityWork_ += 0.5 * (power + lastPower_) * static_cast<double>(scene_.step - lastEnergyStep_) * control_.deltaT;
+        }
+        lastPower_ = power;
+        lastEnergyStep_ = scene_.step;
+        double const mechanical = kinetic - gravityWork_;
+        lowestMechanical_ = energyChecks_++ == 0 ? mechanical : std::min(lowestMechanical_, mechanical);
+        double const unit = static_cast<double>(mobile_) * 0.5 * meanMass_ * gravityScale_ * meanDiameter_;
+        double const created = (mechanical - lowestMechanical_) / unit;
+        if (control_.maxEnergyGain > 0.0 && created > control_.maxEnergyGain) {
+            std::ostringstream s;
+            s.precision(3);
+            s << "numerical failure " << where() << ": runaway energy: " << created
+              << " N <m> g <d>/2 of kinetic energy created beyond the work of gravity (limit maxEnergyGain "
+              << control_.maxEnergyGain << "). The integration is unstable: reduce deltaT in system/controlDict";
+            throw NumericalFailure(s.str());
+        }
+    }
+
     void computeScales() {
         auto const& p = scene_.particles;
         double massSum = 0.0, diameterSum = 0.0;
@@ -365,6 +400,9 @@ private:
     bool rebuildNext_ = true;
     bool spatialSort_ = false;
     Index mobile_ = 0;
+    long long energyChecks_ = 0;
+    Index lastEnergyStep_ = 0;
+    double lastPower_ = 0.0, gravityWork_ = 0.0, lowestMechanical_ = 0.0;
     double minRadius_ = 0.0, minDiameter_ = 0.0, meanMass_ = 0.0, meanDiameter_ = 0.0, gravityScale_ = 9.81;
 };
 
