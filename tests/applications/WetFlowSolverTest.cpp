@@ -172,6 +172,41 @@ TEST(WetFlowSolver, RestartFromAnyTimeFolderIsBitIdentical) {
     }
 }
 
+TEST(WetFlowSolver, RestartWithTwoThreadsFollowsTheThreadedRun) {
+    // issue 7: a restart reproduces the uninterrupted run with threads too (two threads forced,
+    // so the threaded pair loop runs even on this small scene).
+    TemporaryCase whole("restartThreads");
+    writeWetScene(whole.path(), 7);
+    std::string control = readText(whole.path() / "system" / "controlDict");
+    writeText(whole.path() / "system" / "controlDict", control + "threads 2;\n");
+    ASSERT_EQ(runApplication("wetFlowSolver", "-case " + whole.path().string() + " -quiet").status, 0);
+    auto const times = dem::caseio::CaseDirectory(whole.path()).times();
+    ASSERT_EQ(times.size(), 5u);
+    auto const end = dem::vtkio::readParticles(times.back().path / "particles.vtp");
+    auto const endContacts = dem::vtkio::readContacts(times.back().path / "contacts.vtp");
+    TemporaryCase restarted("restartThreadsFrom2");
+    for (char const* part : {"system", "constant"}) fs::copy(whole.path() / part, restarted.path() / part, fs::copy_options::recursive);
+    fs::copy(times[2].path, restarted.path() / times[2].name, fs::copy_options::recursive);
+    ASSERT_EQ(runApplication("wetFlowSolver", "-case " + restarted.path().string() + " -quiet").status, 0);
+    auto const p = dem::vtkio::readParticles(restarted.path() / times.back().name / "particles.vtp");
+    auto const c = dem::vtkio::readContacts(restarted.path() / times.back().name / "contacts.vtp");
+    EXPECT_EQ(p.particles.id, end.particles.id);
+    EXPECT_TRUE(matricesBitEqual(p.particles.position, end.particles.position, "position"));
+    EXPECT_TRUE(matricesBitEqual(p.particles.velocity, end.particles.velocity, "velocity"));
+    EXPECT_TRUE(matricesBitEqual(p.particles.force, end.particles.force, "force"));
+    ASSERT_EQ(c.ids, endContacts.ids);
+    EXPECT_TRUE(matricesBitEqual(c.tangentialSpring, endContacts.tangentialSpring, "tangentialSpring"));
+    // One thread against two: the threaded sums may run in another order, so the runs need only
+    // agree to round-off, amplified over 6000 steps of a chaotic flow (issue 7).
+    TemporaryCase single("restartThreadsSingle");
+    writeWetScene(single.path(), 7);
+    ASSERT_EQ(runApplication("wetFlowSolver", "-case " + single.path().string() + " -quiet").status, 0);
+    auto const one = dem::vtkio::readParticles(single.path() / times.back().name / "particles.vtp");
+    double const difference = (one.particles.position - end.particles.position).cwiseAbs().maxCoeff();
+    std::cout << "largest position difference, 1 against 2 threads after 6000 steps: " << difference << " m\n";
+    EXPECT_LT(difference, 1e-9);  // round-off (1e-16 relative) grown over the run; grains are ~1e-3 m
+}
+
 TEST(WetFlowSolver, RestartDropsEnergyRowsAfterTheStartTime) {
     TemporaryCase run("energyRows");
     writeWetScene(run.path(), 11);

@@ -278,6 +278,7 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
         withContactLaw(granular, capillary, [&](auto const& law) {
             using Law = std::decay_t<decltype(law)>;
             solver::TimeLoop<Law> loop(law, rc, scene);
+            loop.setThreads(control.threads);
             loop.run(observers, energy.empty());
             auto const& phases = loop.phaseTimes();
             double total = 0.0;
