@@ -15,6 +15,7 @@
 /// the timed steps follow a few thousand steps of this one.
 
 #include "dem/contact/Laws.hpp"
+#include "dem/contact/PaperLaw.hpp"
 #include "dem/solver/Scene.hpp"
 
 #include <algorithm>
@@ -31,19 +32,7 @@ inline constexpr double meanDiameter = 1.0667e-3;
 inline constexpr double alphaDegrees = 25.0;
 inline constexpr double skin = 0.08e-3;  // 0.1 d_min, wetFlowSolver's default
 
-template <class Law>
-Law paperLaw() {
-    Law law{};
-    law.normal = {kn, gammaN};
-    law.tangential = {kt, gammaT, mu};
-    if constexpr (Law::hasCohesion) {
-        law.cohesion.kappa = 117.52 * meanDiameter;
-        law.cohesion.bridgeVolume = 1.214e-12;
-        law.cohesion.ruptureDistance = contact::RichefeuCapillary::ruptureDistanceOf(1.214e-12, 0.0);
-    }
-    if constexpr (Law::hasViscous) law.viscous = {0.2, 1e-3 * meanDiameter};
-    return law;
-}
+using contact::paperLaw;  // the paper's law (libs/contact PaperLaw.hpp)
 
 struct ChuteSpec {
     Index mobile = 19600;

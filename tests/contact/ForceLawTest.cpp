@@ -3,6 +3,7 @@
 // (physics.md 3, 4.5.1 and 4.6.1).
 
 #include "dem/contact/Laws.hpp"
+#include "dem/contact/PaperLaw.hpp"
 
 #include <gtest/gtest.h>
 
@@ -43,13 +44,24 @@ RichefeuCapillary capillary() {
     return c;
 }
 
+/// The paper's law (libs/contact PaperLaw.hpp), checked here against this file's own constants.
 template <class Law>
 Law makeLaw() {
-    Law law{};
-    law.normal = {kn, gammaN};
-    law.tangential = {kt, gammaT, mu};
-    if constexpr (Law::hasCohesion) law.cohesion = capillary();
-    if constexpr (Law::hasViscous) law.viscous = {eta, roughness};
+    Law law = paperLaw<Law>();
+    EXPECT_EQ(law.normal.stiffness, kn);
+    EXPECT_EQ(law.tangential.stiffness, kt);
+    EXPECT_EQ(law.tangential.friction, mu);
+    EXPECT_EQ(law.normal.damping, gammaN);
+    EXPECT_EQ(law.tangential.damping, gammaT);
+    if constexpr (Law::hasCohesion) {
+        EXPECT_EQ(law.cohesion.kappa, capillary().kappa);
+        EXPECT_EQ(law.cohesion.ruptureDistance, capillary().ruptureDistance);
+        EXPECT_EQ(law.cohesion.lambdaFactor, lambdaFactor);
+    }
+    if constexpr (Law::hasViscous) {
+        EXPECT_EQ(law.viscous.viscosity, eta);
+        EXPECT_EQ(law.viscous.roughness, roughness);
+    }
     return law;
 }
 

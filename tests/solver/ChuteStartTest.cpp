@@ -4,6 +4,7 @@
 // kinetic energy grows from rest, and only the wet law makes liquid bridges.
 
 #include "dem/contact/Laws.hpp"
+#include "dem/contact/PaperLaw.hpp"
 #include "dem/solver/TimeLoop.hpp"
 
 #include <gtest/gtest.h>
@@ -31,19 +32,7 @@ constexpr double baseRadius = 0.8e-3; // 1.6 mm base grains
 constexpr double spacing = 1.65e-3;
 constexpr int layers = 5;             // mobile grains per column
 
-template <class Law>
-Law paperLaw() {
-    Law law{};
-    law.normal = {kn, gammaN};
-    law.tangential = {kt, gammaT, mu};
-    if constexpr (Law::hasCohesion) {
-        law.cohesion.kappa = 117.52 * meanDiameter;
-        law.cohesion.bridgeVolume = 1.214e-12;
-        law.cohesion.ruptureDistance = contact::RichefeuCapillary::ruptureDistanceOf(1.214e-12, 0.0);
-    }
-    if constexpr (Law::hasViscous) law.viscous = {0.2, 1e-3 * meanDiameter};
-    return law;
-}
+using contact::paperLaw;  // the paper's law (libs/contact PaperLaw.hpp)
 
 /// A fixed monolayer of 1.6 mm grains on a grid at z = 0, and above each base grain a column of
 /// mobile grains with radii uniform in [0.4, 0.8] mm, each resting on the one below at a gap of
