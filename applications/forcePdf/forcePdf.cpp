@@ -45,9 +45,7 @@ struct CaseInput {
     post::ForcePdfSettings settings;
     post::LayerProfileSettings layers;  ///< to find the regions where layerProfile has not
     bool hasLayerDict = false;
-    dem::Box box;
-    double gravity = 0;
-    double density = 0;
+    dem::app::AnalysisCase grains;  ///< domain, g and density
 };
 
 CaseInput readCase(CaseDirectory const& run, std::ostream& log) {
@@ -55,12 +53,7 @@ CaseInput readCase(CaseDirectory const& run, std::ostream& log) {
     in.settings = post::readForcePdfSettings(run.systemDict("forcePdfDict"), log);
     in.hasLayerDict = run.hasSystemDict("layerProfileDict");
     if (in.hasLayerDict) in.layers = post::readLayerProfileSettings(run.systemDict("layerProfileDict"), log);
-    in.box = dem::app::readDomain(run, log);
-    in.gravity = dem::app::readGravity(run, log).magnitude;
-    if (!(in.gravity > 0.0)) {
-        throw InputError("constant/gravity: 'g' must be > 0 for forcePdf (forces are normalised by <m> g)");
-    }
-    in.density = dem::app::readGranularProperties(run, log).density;
+    in.grains = dem::app::readAnalysisCase(run, application, "forces are normalised by <m> g", log);
     return in;
 }
 
@@ -76,18 +69,18 @@ struct Frame {
 Frame readFrame(CaseDirectory const& run, TimeFolder const& t, CaseInput const& in) {
     auto particles = dem::vtkio::readParticles(t.path / "particles.vtp");
     auto& p = particles.particles;
-    p.setDensity(in.density);
+    p.setDensity(in.grains.density);
     auto const contacts = dem::vtkio::readContacts(t.path / "contacts.vtp");
     Frame f;
     try {
         f.means = post::sampleMeans(p);
-        f.forceUnit = post::forceUnit(in.gravity, f.means);
+        f.forceUnit = post::forceUnit(in.grains.gravity, f.means);
         fs::path const regions = run.root() / "postProcessing" / "layerProfile" / t.name / "regions";
         if (fs::exists(regions)) {
             f.bounds = post::readRegionBounds(regions, "postProcessing/layerProfile/" + t.name + "/regions");
             f.fromLayerProfile = true;
         } else {
-            auto const profile = post::profileFrame(p, &contacts, in.box, in.gravity, in.layers, t.value);
+            auto const profile = post::profileFrame(p, &contacts, in.grains.box, in.grains.gravity, in.layers, t.value);
             f.bounds = {profile.extent.baseZ, profile.regions.boundaryZ};
         }
         f.samples = post::splitByRegion(p, contacts, f.bounds.baseZ, f.bounds.boundaryZ, f.forceUnit);
@@ -108,7 +101,7 @@ Dictionary summary(Dictionary d, Frame const& f, post::ForceBins const& bins, po
                    post::RegionPdf const& fluid, CaseInput const& in) {
     d.set("meanMass", f.means.meanMass);
     d.set("meanDiameter", f.means.meanDiameter);
-    d.set("gravity", in.gravity);
+    d.set("gravity", in.grains.gravity);
     d.set("forceUnit", f.forceUnit);
     if (!d.found("boundaryZ")) {
         d.set("baseZ", f.bounds.baseZ);

@@ -42,20 +42,13 @@ constexpr char const* application = "layerProfile";
 /// What the case says, read and checked before any time folder is.
 struct CaseInput {
     post::LayerProfileSettings settings;
-    dem::Box box;
-    double gravity = 0;
-    double density = 0;
+    dem::app::AnalysisCase grains;  ///< domain, g and density
 };
 
 CaseInput readCase(CaseDirectory const& run, std::ostream& log) {
     CaseInput in;
     in.settings = post::readLayerProfileSettings(run.systemDict("layerProfileDict"), log);
-    in.box = dem::app::readDomain(run, log);
-    in.gravity = dem::app::readGravity(run, log).magnitude;
-    if (!(in.gravity > 0.0)) {
-        throw InputError("constant/gravity: 'g' must be > 0 for layerProfile (velocities are normalised by sqrt(g <d>))");
-    }
-    in.density = dem::app::readGranularProperties(run, log).density;
+    in.grains = dem::app::readAnalysisCase(run, application, "velocities are normalised by sqrt(g <d>)", log);
     return in;
 }
 
@@ -63,7 +56,7 @@ CaseInput readCase(CaseDirectory const& run, std::ostream& log) {
 post::FrameProfile analyse(TimeFolder const& t, CaseInput const& in, std::ostream& log) {
     auto frame = dem::vtkio::readParticles(t.path / "particles.vtp");
     auto& p = frame.particles;
-    p.setDensity(in.density);
+    p.setDensity(in.grains.density);
     std::optional<dem::ContactArrays> contacts;
     if (fs::exists(t.path / "contacts.vtp")) {
         contacts = dem::vtkio::readContacts(t.path / "contacts.vtp");
@@ -71,7 +64,7 @@ post::FrameProfile analyse(TimeFolder const& t, CaseInput const& in, std::ostrea
         log << application << ": " << t.name << ": no contacts.vtp, so no coordination numbers (nan)\n";
     }
     try {
-        auto profile = post::profileFrame(p, contacts ? &*contacts : nullptr, in.box, in.gravity, in.settings, t.value);
+        auto profile = post::profileFrame(p, contacts ? &*contacts : nullptr, in.grains.box, in.grains.gravity, in.settings, t.value);
         return profile;
     } catch (std::invalid_argument const& e) {
         throw InputError(t.name + "/particles.vtp: cannot be analysed: " + e.what());

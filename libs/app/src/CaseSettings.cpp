@@ -116,6 +116,18 @@ Box readDomain(caseio::CaseDirectory const& run, std::ostream& log) {
     return Box{period[0], period[1]};
 }
 
+AnalysisCase readAnalysisCase(caseio::CaseDirectory const& run, std::string const& application,
+                              std::string const& whyGravity, std::ostream& log) {
+    AnalysisCase c;
+    c.box = readDomain(run, log);
+    c.gravity = readGravity(run, log).magnitude;
+    if (!(c.gravity > 0.0)) {
+        throw InputError("constant/gravity: 'g' must be > 0 for " + application + " (" + whyGravity + ")");
+    }
+    c.density = readGranularProperties(run, log).density;
+    return c;
+}
+
 void writeDomain(caseio::CaseDirectory const& run, Box const& box) {
     Dictionary d("constant/domain");
     d.set("period", std::vector<double>{box.periodX, box.periodY});

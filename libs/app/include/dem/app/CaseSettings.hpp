@@ -73,4 +73,15 @@ ControlSettings readControl(caseio::CaseDirectory const& run, std::ostream& log)
 Box readDomain(caseio::CaseDirectory const& run, std::ostream& log);
 void writeDomain(caseio::CaseDirectory const& run, Box const& box);
 
+/// What an analysis of time folders needs of the case: the domain, g (> 0: it normalises the
+/// results) and the grains' density.
+struct AnalysisCase {
+    Box box;
+    double gravity = 0.0;  ///< |g| [m/s^2]
+    double density = 0.0;  ///< rho [kg/m^3]
+};
+/// application and why g must be > 0 complete the message of a case without gravity.
+AnalysisCase readAnalysisCase(caseio::CaseDirectory const& run, std::string const& application,
+                              std::string const& whyGravity, std::ostream& log);
+
 }  // namespace dem::app
