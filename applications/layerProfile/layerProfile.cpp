@@ -3,6 +3,7 @@
 // the computing is in libs/post (FrameProfile.hpp and what it includes).
 //
 //   layerProfile [-case DIR] [-time LIST | -latestTime] [-average] [-timeSeries] [-plot]
+//                [-bagnold] [-bagnoldExclusion D]
 //
 // Every selected time folder is read and analysed before anything is written, so bad input
 // writes nothing.
@@ -13,6 +14,7 @@
 #include "dem/caseio/GuardedMain.hpp"
 #include "dem/caseio/InputError.hpp"
 #include "dem/caseio/Table.hpp"
+#include "dem/post/BagnoldOutput.hpp"
 #include "dem/post/FrameProfile.hpp"
 #include "dem/post/Gnuplot.hpp"
 #include "dem/post/PlainTable.hpp"
@@ -104,29 +106,64 @@ void plotProfile(fs::path const& folder, double boundaryByD, std::string const& 
                         log);
 }
 
-void writeProfile(CaseDirectory const& run, TimeFolder const& t, post::FrameProfile const& f, CaseInput const& in,
+/// -bagnold: the fit of each written profile, computed before anything is written.
+struct BagnoldRequest {
+    bool wanted = false;
+    double exclusion = 2.0;  ///< in <d>
+};
+
+template <class Profile>
+std::optional<post::BagnoldFit> fitIfWanted(Profile const& profile, BagnoldRequest const& request,
+                                            std::string const& what) {
+    if (!request.wanted) return std::nullopt;
+    try {
+        return post::fitBagnold(profile, request.exclusion);
+    } catch (std::invalid_argument const& e) {
+        throw InputError(what + ": -bagnold: " + e.what());
+    }
+}
+
+void writeBagnold(fs::path const& folder, post::BagnoldFit const& fit, std::string const& location, bool errors,
                   bool plot, std::ostream& log) {
+    post::bagnoldFitDictionary(fit).write(folder / "bagnoldFit", "bagnoldFit", location);
+    dem::caseio::writeTable(folder / "bagnoldFit.dat", post::bagnoldCurveColumns(), post::bagnoldCurveRows(fit));
+    log << application << ": Bagnold fit over " << number(fit.zFrom) << " to " << number(fit.zTo) << " <d> ("
+        << fit.points << " layers, H = " << number(fit.flowHeight) << " <d>): exponent n = " << number(fit.exponent)
+        << " +- " << number(fit.exponentError) << " (Bagnold: 1.5); with n = 3/2, A = " << number(fit.amplitude)
+        << " +- " << number(fit.amplitudeError) << " sqrt(g <d>) / <d>^1.5 -> " << (folder / "bagnoldFit").string()
+        << "\n";
+    if (plot) {
+        post::runPlotScript(application, "bagnoldFit.gp",
+                            {(folder / "profile.dat").string(), (folder / "bagnoldFit.dat").string(), folder.string(),
+                             "n = " + number(fit.exponent) + " +- " + number(fit.exponentError), errors ? "errors" : ""},
+                            log);
+    }
+}
+
+void writeProfile(CaseDirectory const& run, TimeFolder const& t, post::FrameProfile const& f, CaseInput const& in,
+                  std::optional<post::BagnoldFit> const& bagnold, bool plot, std::ostream& log) {
     fs::path const folder = run.postProcessingDir(application, t.name);
     dem::caseio::writeTable(folder / "profile.dat", post::profileColumns(), post::profileRows(f));
     post::regionsDictionary(f, in.settings).write(folder / "regions", "regions", "postProcessing/layerProfile/" + t.name);
     if (plot) {
         plotProfile(folder, (f.regions.boundaryZ - f.extent.baseZ) / f.means.meanDiameter, "t = " + t.name + " s", false, log);
     }
+    if (bagnold) writeBagnold(folder, *bagnold, "postProcessing/layerProfile/" + t.name, false, plot, log);
 }
 
-void writeAverage(CaseDirectory const& run, std::vector<TimeFolder> const& times,
-                  std::vector<post::FrameProfile> const& frames, CaseInput const& in, bool plot, std::ostream& log) {
-    auto const average = post::averageProfiles(frames, in.settings);
+void writeAverage(CaseDirectory const& run, std::vector<TimeFolder> const& times, post::ProfileAverage const& average,
+                  std::optional<post::BagnoldFit> const& bagnold, CaseInput const& in, bool plot, std::ostream& log) {
     std::string const name = "average_" + times.front().name + "_" + times.back().name;
     fs::path const folder = run.postProcessingDir(application, name);
     dem::caseio::writeTable(folder / "profile.dat", post::averagedProfileColumns(), post::averagedProfileRows(average));
     post::averagedRegionsDictionary(average, in.settings)
         .write(folder / "regions", "regions", "postProcessing/layerProfile/" + name);
     double const boundaryByD = (average.regions.boundaryZ - average.extent.baseZ) / average.means.meanDiameter;
-    log << application << ": average of " << frames.size() << " time folders (" << times.front().name << " to "
+    log << application << ": average of " << average.times.size() << " time folders (" << times.front().name << " to "
         << times.back().name << "): boundary at " << number(boundaryByD) << " <d>, solidFraction "
         << number(average.regions.solidFraction) << ", surface velocity " << number(average.surfaceVelocityNorm.mean)
         << " +- " << number(average.surfaceVelocityNorm.error) << " sqrt(g <d>) -> " << folder.string() << "\n";
+    if (bagnold) writeBagnold(folder, *bagnold, "postProcessing/layerProfile/" + name, true, plot, log);
     if (plot) {
         plotProfile(folder, boundaryByD,
                     "average over t = " + times.front().name + " to " + times.back().name + " s", true, log);
@@ -168,10 +205,26 @@ int run(int argc, char* argv[]) {
         ("timeSeries", "the boundary height, flow height, surface velocity and kinetic energy against time over "
                        "the selected folders, and normalizedKE from postProcessing/energy/energy.dat, into "
                        "postProcessing/layerProfile/timeSeries/ (instead of one profile per time)")
-        ("plot", "draw PNGs with gnuplot from etc/plot/ beside the tables");
+        ("plot", "draw PNGs with gnuplot from etc/plot/ beside the tables")
+        ("bagnold", "fit the Bagnold profile v = A [H^1.5 - (H - z)^1.5], and v = vs - C (H - z)^n with n free, to "
+                    "each profile written (with -average: to the average) over the bulk, into bagnoldFit and "
+                    "bagnoldFit.dat beside it (bagnoldFit.png with -plot)")
+        ("bagnoldExclusion", boost::program_options::value<double>()->value_name("D"),
+         "with -bagnold: the layers whose centres lie within D <d> of the base or of the free surface are left "
+         "out of the fit (default 2)");
     if (!commandLine.parse(argc, argv, std::cout)) return 0;
     bool const average = commandLine.has("average"), series = commandLine.has("timeSeries"),
                plot = commandLine.has("plot");
+    BagnoldRequest bagnold;
+    bagnold.wanted = commandLine.has("bagnold");
+    if (commandLine.has("bagnoldExclusion")) {
+        if (!bagnold.wanted) throw InputError("-bagnoldExclusion needs -bagnold");
+        bagnold.exclusion = commandLine.values()["bagnoldExclusion"].as<double>();
+        if (!(bagnold.exclusion >= 0)) {
+            throw InputError("-bagnoldExclusion must be >= 0 (in <d>), found " + number(bagnold.exclusion));
+        }
+    }
+    if (bagnold.wanted && series && !average) throw InputError("-bagnold fits profiles: it does not go with -timeSeries alone");
     CaseDirectory const run(commandLine.caseDir());
     std::ostream& log = std::cout;
 
@@ -193,14 +246,27 @@ int run(int argc, char* argv[]) {
         if (frames.size() == 1) noteOpenDirections(frames.front(), log);
     }
 
+    // Every fit before any output, so a profile that cannot be fitted writes nothing.
+    bool const perTime = !average && !series;
+    std::vector<std::optional<post::BagnoldFit>> fits(frames.size());
+    if (perTime) {
+        for (std::size_t k = 0; k < frames.size(); ++k) fits[k] = fitIfWanted(frames[k], bagnold, times[k].name);
+    }
+    std::optional<post::ProfileAverage> averaged;
+    std::optional<post::BagnoldFit> averageFit;
+    if (average) {
+        averaged = post::averageProfiles(frames, in.settings);
+        averageFit = fitIfWanted(*averaged, bagnold, "the average of " + dem::caseio::listTimeNames(times));
+    }
+
     run.removeStaleTemporaries();
-    if (!average && !series) {
+    if (perTime) {
         for (std::size_t k = 0; k < times.size(); ++k) {
             report(frames[k], log);
-            writeProfile(run, times[k], frames[k], in, plot, log);
+            writeProfile(run, times[k], frames[k], in, fits[k], plot, log);
         }
     }
-    if (average) writeAverage(run, times, frames, in, plot, log);
+    if (average) writeAverage(run, times, *averaged, averageFit, in, plot, log);
     if (series) writeTimeSeries(run, frames, energy, plot, log);
     return 0;
 }

@@ -2,6 +2,8 @@
 # solid-like / fluid-like boundary, force PDFs; pure functions over ParticleArrays and
 # ContactArrays, plus the plain-text outputs and the gnuplot call of layerProfile and forcePdf.
 add_library(dem_post
+  src/BagnoldFit.cpp
+  src/BagnoldOutput.cpp
   src/CrossSection.cpp
   src/FlowExtent.cpp
   src/ForcePdf.cpp
@@ -19,6 +21,8 @@ add_library(dem_post
   src/SampleMeans.cpp
   src/SolidFluidBoundary.cpp
   src/SphereSlab.cpp
+  src/SteadyState.cpp
+  src/SteadyStateOutput.cpp
   src/TimeSeries.cpp
   src/TouchingContacts.cpp)
 add_library(dem::post ALIAS dem_post)

@@ -1,0 +1,159 @@
+// steadyState: when did the flow stop drifting? (physics.md 7.1) The mean kinetic energy of
+// postProcessing/energy/energy.dat and the plug boundary of layerProfile -timeSeries
+// (postProcessing/layerProfile/timeSeries/boundary.dat) in consecutive windows; the computing is
+// in libs/post (SteadyState.hpp).
+//
+//   steadyState [-case DIR] [-plot]
+//
+// Reads everything before it writes anything, so bad input writes nothing.
+
+#include "dem/app/CaseSettings.hpp"
+#include "dem/caseio/Arguments.hpp"
+#include "dem/caseio/CaseDirectory.hpp"
+#include "dem/caseio/GuardedMain.hpp"
+#include "dem/caseio/InputError.hpp"
+#include "dem/caseio/Table.hpp"
+#include "dem/post/Gnuplot.hpp"
+#include "dem/post/PlainTable.hpp"
+#include "dem/post/SampleMeans.hpp"
+#include "dem/post/SteadyStateOutput.hpp"
+#include "dem/vtkio/ParticleFile.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using dem::caseio::CaseDirectory;
+using dem::caseio::InputError;
+namespace post = dem::post;
+
+constexpr char const* application = "steadyState";
+
+std::string number(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g", value);
+    return buffer;
+}
+
+struct Series {
+    std::vector<double> time, value;
+};
+
+Series column(post::PlainTable const& table, std::string const& name) {
+    std::size_t const t = table.column("time"), v = table.column(name);
+    Series s;
+    for (auto const& row : table.rows) {
+        s.time.push_back(row[t]);
+        s.value.push_back(row[v]);
+    }
+    return s;
+}
+
+/// <d> of the latest time folder's mobile grains, for tau = sqrt(<d> / g).
+double meanDiameter(CaseDirectory const& run) {
+    auto const latest = run.latestTime();
+    if (!latest) throw InputError("no time folder, so no <d> for the window length in tau = sqrt(<d> / g)");
+    auto const frame = dem::vtkio::readParticles(latest->path / "particles.vtp");
+    auto const means = post::sampleMeans(frame.particles);
+    if (means.mobileGrains == 0) throw InputError(latest->name + "/particles.vtp: no mobile grain, so no <d>");
+    return means.meanDiameter;
+}
+
+void report(post::SteadyState const& r, double tau, double window, std::ostream& log) {
+    log << application << ": " << r.windows.size() << " windows of " << number(window) << " tau ("
+        << number(window * tau) << " s, tau = " << number(tau) << " s)";
+    if (!r.windows.empty()) log << " from t = " << number(r.windows.front().start);
+    log << "\n";
+    auto const when = [&](int k) {
+        return k >= 0 ? "window " + std::to_string(k) + " (t = " + number(r.startOf(k)) + " s)" : std::string("not yet");
+    };
+    log << application << ": kinetic energy stopped drifting: " << when(r.keWindow) << "\n";
+    if (r.hasBoundary) {
+        log << application << ": plug boundary stopped drifting: " << when(r.boundaryWindow) << "\n";
+    } else {
+        log << application << ": no postProcessing/layerProfile/timeSeries/boundary.dat (run layerProfile "
+            << "-timeSeries): the kinetic energy alone decides\n";
+    }
+    if (r.steady()) {
+        log << application << ": steady from t = " << number(r.startOf(r.steadyWindow)) << " s (" << r.windows.size() - r.steadyWindow
+            << " windows): normalizedKE " << number(r.steadyKE) << " +- " << number(r.steadyKEError);
+        if (r.hasBoundary) log << ", boundary " << number(r.steadyBoundary) << " +- " << number(r.steadyBoundaryError) << " <d>";
+        log << "; average with -time '" << number(r.startOf(r.steadyWindow)) << ":'\n";
+    } else {
+        log << application << ": not steady";
+        if (!r.windows.empty() && std::isfinite(r.windows.back().keChange)) {
+            log << " (last change of the mean kinetic energy " << number(100 * r.windows.back().keChange) << " %)";
+        } else if (r.windows.size() < 2) {
+            log << " (fewer than two windows: run longer or use a shorter window)";
+        }
+        log << "\n";
+    }
+    if (r.noiseLimited) {
+        log << application << ": warning: the window means are too noisy to resolve the tolerance (the standard "
+            << "error of their change exceeds half of it): longer windows, or more rows in energy.dat\n";
+    }
+}
+
+int run(int argc, char* argv[]) {
+    dem::caseio::CommandLine commandLine(
+        {application,
+         "Finds when the flow became steady (physics.md 7.1): the mean normalizedKE of postProcessing/energy/energy.dat "
+         "changes by less than keTolerance between consecutive windows and the plug boundary of "
+         "postProcessing/layerProfile/timeSeries/boundary.dat is stable over boundaryWindows windows, to the end of "
+         "the run (system/steadyStateDict -> postProcessing/steadyState/windows.dat, report).",
+         false});
+    commandLine.options().add_options()("plot", "draw steadyState.png with gnuplot from etc/plot/ beside the tables");
+    if (!commandLine.parse(argc, argv, std::cout)) return 0;
+    CaseDirectory const run(commandLine.caseDir());
+    std::ostream& log = std::cout;
+
+    post::SteadyStateDict dict;
+    if (run.hasSystemDict("steadyStateDict")) dict = post::readSteadyStateDict(run.systemDict("steadyStateDict"), log);
+    double const g = dem::app::readGravity(run, log).magnitude;
+    if (!(g > 0)) throw InputError("constant/gravity: 'g' must be > 0 for steadyState (tau = sqrt(<d> / g))");
+    fs::path const energyFile = run.root() / "postProcessing" / "energy" / "energy.dat";
+    if (!fs::exists(energyFile)) throw InputError("postProcessing/energy/energy.dat: missing (run wetFlowSolver first)");
+    auto const ke = column(post::readPlainTable(energyFile, "postProcessing/energy/energy.dat"), "normalizedKE");
+    if (ke.time.empty()) throw InputError("postProcessing/energy/energy.dat: no rows");
+    fs::path const boundaryFile = run.root() / "postProcessing" / "layerProfile" / "timeSeries" / "boundary.dat";
+    Series boundary;
+    if (fs::exists(boundaryFile)) {
+        boundary = column(post::readPlainTable(boundaryFile, "postProcessing/layerProfile/timeSeries/boundary.dat"),
+                          "boundaryHeightByD");
+    }
+    double const tau = std::sqrt(meanDiameter(run) / g);
+    auto settings = dict.settings;
+    settings.windowLength = dict.windowByTau * tau;
+    post::SteadyState result;
+    try {
+        result = post::detectSteadyState(ke.time, ke.value, boundary.time, boundary.value, settings);
+    } catch (std::invalid_argument const& e) {
+        throw InputError(std::string("cannot look for the steady state: ") + e.what());
+    }
+
+    fs::path const folder = run.postProcessingDir(application, "");
+    dem::caseio::writeTable(folder / "windows.dat", post::steadyWindowColumns(), post::steadyWindowRows(result));
+    post::steadyStateReport(result, dict, tau).write(folder / "report", "report", "postProcessing/steadyState");
+    report(result, tau, dict.windowByTau, log);
+    log << application << ": -> " << (folder / "report").string() << ", " << (folder / "windows.dat").string() << "\n";
+    if (commandLine.has("plot")) {
+        post::runPlotScript(application, "steadyState.gp",
+                            {energyFile.string(), (folder / "windows.dat").string(),
+                             fs::exists(boundaryFile) ? boundaryFile.string() : "", folder.string(),
+                             result.steady() ? number(result.startOf(result.steadyWindow)) : ""},
+                            log);
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+    return dem::caseio::guardedMain(application, [&] { return run(argc, argv); });
+}

@@ -1,0 +1,75 @@
+#pragma once
+/// \file SteadyState.hpp
+/// When a flow has stopped drifting (physics.md 7.1): the run is cut into consecutive windows of
+/// equal length from its first time on (a last, partial window is left out). The state is steady
+/// once
+/// - the mean kinetic energy of each window differs from that of the window before by less than
+///   `keTolerance` (2 %) of it, and
+/// - the mean height of the plug boundary (the solid-like / fluid-like line) of the last
+///   `boundaryWindows` (3) windows spreads (max - min) by no more than `boundaryTolerance`,
+/// from a window on to the end of the run. Requiring every later window to pass, not only one
+/// pair, keeps a flow at rest before it starts (the paper's Fig. 3a begins with a flat stretch)
+/// from counting as steady. Each criterion is met "at window k" when its check that closes with
+/// window k passes and every later one does too; the steady state begins at the start of the
+/// later of the two windows (`steadyTime`), and averages should be taken from there on.
+///
+/// Noise: window means carry a standard error s / sqrt(n) over their samples (an underestimate
+/// for correlated samples). When the standard error of the relative change between the last two
+/// windows exceeds keTolerance / 2, the windows are too short to resolve the tolerance:
+/// `noiseLimited` says so.
+
+#include <limits>
+#include <vector>
+
+namespace dem::post {
+
+struct SteadyStateSettings {
+    double windowLength = 0;         ///< [s], > 0
+    double keTolerance = 0.02;       ///< relative change of the window means, > 0
+    double boundaryTolerance = 1.0;  ///< spread of the boundary's window means (units of the boundary series)
+    int boundaryWindows = 3;         ///< >= 1
+};
+
+struct SteadyWindow {
+    double start = 0, end = 0;
+    int keSamples = 0;
+    double keMean = std::numeric_limits<double>::quiet_NaN();
+    double keError = std::numeric_limits<double>::quiet_NaN();
+    double keChange = std::numeric_limits<double>::quiet_NaN();  ///< (mean - previous mean) / previous mean
+    bool keSteady = false;          ///< |keChange| < keTolerance
+    int boundarySamples = 0;
+    double boundaryMean = std::numeric_limits<double>::quiet_NaN();
+    double boundarySpread = std::numeric_limits<double>::quiet_NaN();  ///< over this and the windows before
+    bool boundaryStable = false;    ///< boundarySpread <= boundaryTolerance
+};
+
+struct SteadyState {
+    std::vector<SteadyWindow> windows;
+    int keWindow = -1;        ///< the window from which the kinetic energy stopped drifting; -1: not yet
+    int boundaryWindow = -1;  ///< likewise the boundary; -1: not yet (or no boundary series)
+    int steadyWindow = -1;    ///< max of the two when both are found
+    bool noiseLimited = false;
+    bool hasBoundary = false;  ///< a boundary series was given
+    /// Over the windows from steadyWindow to the end (NaN when not steady): the mean of the window
+    /// means, and its standard error from their scatter (block averaging: the windows are far
+    /// longer than the samples' correlation time, so this error holds for correlated samples;
+    /// NaN for one window).
+    double steadyKE = std::numeric_limits<double>::quiet_NaN();
+    double steadyKEError = std::numeric_limits<double>::quiet_NaN();
+    double steadyBoundary = std::numeric_limits<double>::quiet_NaN();
+    double steadyBoundaryError = std::numeric_limits<double>::quiet_NaN();
+
+    bool steady() const { return steadyWindow >= 0; }
+    /// The start of a window, or NaN for -1.
+    double startOf(int window) const;
+};
+
+/// Cuts (keTime, ke) and (boundaryTime, boundary) into windows of settings.windowLength from
+/// keTime.front() on and applies the criteria above. An empty boundary series checks the
+/// kinetic energy alone (steadyWindow = keWindow, hasBoundary false). std::invalid_argument if
+/// the series are empty or unequal in length, times decrease, or a setting is out of range.
+SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<double> const& ke,
+                              std::vector<double> const& boundaryTime, std::vector<double> const& boundary,
+                              SteadyStateSettings const& settings);
+
+}  // namespace dem::post

@@ -1,0 +1,138 @@
+// Steady-state detection (SteadyState.hpp) on hand-made series with known answers (physics.md 7.1).
+
+#include "dem/post/SteadyState.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+namespace {
+
+using dem::post::detectSteadyState;
+using dem::post::SteadyStateSettings;
+
+struct Series {
+    std::vector<double> t, v;
+};
+
+/// f at t = 0 (the first row of energy.dat), then at the midpoints of `perWindow` equal steps in
+/// each of `windows` unit windows (midpoint sampling: the window means are the exact integrals to
+/// O(step^2), but for the one extra row at 0 in window 0), then at the end.
+template <class F>
+Series sample(F f, int windows, int perWindow) {
+    Series s{{0.0}, {f(0.0)}};
+    double const h = 1.0 / perWindow;
+    for (int i = 0; i < windows * perWindow; ++i) {
+        s.t.push_back((i + 0.5) * h);
+        s.v.push_back(f((i + 0.5) * h));
+    }
+    s.t.push_back(windows);  // a last row at the end of the run, as energy.dat has
+    s.v.push_back(f(windows));
+    return s;
+}
+
+SteadyStateSettings unitWindows() {
+    SteadyStateSettings s;
+    s.windowLength = 1.0;
+    return s;
+}
+
+TEST(SteadyState, ExponentialRelaxationIsSteadyAtTheRightWindow) {
+    // KE = 1 - exp(-t/T), T = 0.8, windows of 1: the window means are
+    // m_k = 1 - T e^(-k/T) (1 - e^(-1/T)), whose relative changes are
+    // 0.949, 0.140, 0.0351, 0.0097, 0.0028, ... for k = 1, 2, 3, 4, 5: below 2 % from k = 4 on.
+    double const tau = 0.8;
+    auto const ke = sample([&](double t) { return 1 - std::exp(-t / tau); }, 10, 1000);
+    auto const r = detectSteadyState(ke.t, ke.v, {}, {}, unitWindows());
+    ASSERT_EQ(r.windows.size(), 10u);
+    EXPECT_NEAR(r.windows[3].keChange, 0.0351, 1e-4);
+    EXPECT_NEAR(r.windows[4].keChange, 0.0097, 1e-4);
+    EXPECT_EQ(r.keWindow, 4);
+    EXPECT_EQ(r.steadyWindow, 4);
+    EXPECT_FALSE(r.hasBoundary);
+    EXPECT_DOUBLE_EQ(r.startOf(r.steadyWindow), 4.0);
+    EXPECT_FALSE(r.noiseLimited);
+}
+
+TEST(SteadyState, TheBoundaryMustAlsoStopForThreeWindows) {
+    // Boundary b = 10 + 10 exp(-t), windows of 1: b_k = 10 + 6.32 e^(-k); the spread of three
+    // windows k-2..k is 6.32 e^(-k) (e^2 - 1) = 40.4 e^(-k): 2.01 at k = 3, 0.74 at k = 4, so
+    // with a tolerance of 1 it is stable from window 4. The KE (T = 0.8) is steady from 4 too;
+    // with T = 0.5 (changes 0.054, 0.0069 at k = 2, 3) the KE is steady from 3 and the boundary decides.
+    auto const b = sample([](double t) { return 10 + 10 * std::exp(-t); }, 10, 100);
+    auto const ke = sample([](double t) { return 1 - std::exp(-t / 0.5); }, 10, 1000);
+    auto const r = detectSteadyState(ke.t, ke.v, b.t, b.v, unitWindows());
+    EXPECT_EQ(r.keWindow, 3);
+    EXPECT_NEAR(r.windows[3].boundarySpread, 40.38 * std::exp(-3.0), 0.01);
+    EXPECT_EQ(r.boundaryWindow, 4);
+    EXPECT_EQ(r.steadyWindow, 4);
+    EXPECT_TRUE(r.steady());
+    // Averaged over windows 4..9: the mean of b_k = 10 + 6.32 e^(-k), by hand 10 + 6.32 (e^-4 + ... + e^-9) / 6.
+    double sum = 0;
+    for (int k = 4; k <= 9; ++k) sum += 10 + 10 * (1 - std::exp(-1.0)) * std::exp(-static_cast<double>(k));
+    EXPECT_NEAR(r.steadyBoundary, sum / 6, 1e-4);
+    EXPECT_GT(r.steadyBoundaryError, 0);
+    // A tighter tolerance (0.5: 40.4 e^-5 = 0.27) moves it to window 5.
+    auto tight = unitWindows();
+    tight.boundaryTolerance = 0.5;
+    EXPECT_EQ(detectSteadyState(ke.t, ke.v, b.t, b.v, tight).steadyWindow, 5);
+}
+
+TEST(SteadyState, RestBeforeTheFlowIsNotSteady) {
+    // The paper's Fig. 3a: at rest (KE 0.01) until t = 3, then growing to 1: the flat start passes
+    // the 2 % check pair by pair but is followed by growth, so it does not count.
+    auto const ke = sample(
+        [](double t) { return t < 3 ? 0.01 : 0.01 + 0.99 * (1 - std::exp(-(t - 3) / 0.5)); }, 12, 1000);
+    auto const r = detectSteadyState(ke.t, ke.v, {}, {}, unitWindows());
+    EXPECT_TRUE(r.windows[1].keSteady);
+    EXPECT_TRUE(r.windows[2].keSteady);
+    EXPECT_FALSE(r.windows[3].keSteady);
+    EXPECT_EQ(r.keWindow, 6);  // the relaxation from t = 3 is the T = 0.5 one above, 3 windows later
+}
+
+TEST(SteadyState, NoisyRelaxationIsSteadyAtTheSameWindow) {
+    // The T = 0.8 relaxation with 5 % noise on every sample, 10,000 samples per window: the window
+    // means scatter by 5e-4, far below the margins (0.035 and 0.0097 against 0.02), so the answer
+    // is still window 4, and the noise does not limit the test.
+    std::mt19937_64 engine(3);
+    auto const noise = [&] { return (static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5) * std::sqrt(12.0); };
+    auto const ke = sample([&](double t) { return (1 - std::exp(-t / 0.8)) * (1 + 0.05 * noise()); }, 10, 10000);
+    auto const r = detectSteadyState(ke.t, ke.v, {}, {}, unitWindows());
+    EXPECT_EQ(r.keWindow, 4);
+    EXPECT_FALSE(r.noiseLimited);
+    EXPECT_NEAR(r.windows[9].keError, 0.05 / 100, 1e-4);
+}
+
+TEST(SteadyState, NoiseBeyondTheToleranceIsFlagged) {
+    // A steady KE of 1 with 50 % noise and 20 samples per window: the window means scatter by
+    // 0.11, the 2 % criterion cannot be resolved, and the result says so.
+    std::mt19937_64 engine(5);
+    auto const noise = [&] { return (static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5) * std::sqrt(12.0); };
+    auto const ke = sample([&](double) { return 1 + 0.5 * noise(); }, 10, 20);
+    auto const r = detectSteadyState(ke.t, ke.v, {}, {}, unitWindows());
+    EXPECT_TRUE(r.noiseLimited);
+}
+
+TEST(SteadyState, TooShortAndBadInput) {
+    // Less than two windows: nothing can be compared, so not steady.
+    auto const ke = sample([](double) { return 1.0; }, 1, 10);
+    auto const r = detectSteadyState(ke.t, ke.v, {}, {}, unitWindows());
+    EXPECT_EQ(r.windows.size(), 1u);
+    EXPECT_FALSE(r.steady());
+    EXPECT_TRUE(std::isnan(r.startOf(-1)));
+    // A run still drifting at its end is not steady.
+    auto const growing = sample([](double t) { return 1 + t; }, 6, 10);
+    EXPECT_FALSE(detectSteadyState(growing.t, growing.v, {}, {}, unitWindows()).steady());
+    auto bad = unitWindows();
+    bad.windowLength = 0;
+    EXPECT_THROW(detectSteadyState(ke.t, ke.v, {}, {}, bad), std::invalid_argument);
+    EXPECT_THROW(detectSteadyState({}, {}, {}, {}, unitWindows()), std::invalid_argument);
+    EXPECT_THROW(detectSteadyState({1, 0}, {1, 1}, {}, {}, unitWindows()), std::invalid_argument);
+    EXPECT_THROW(detectSteadyState({0, 1}, {1}, {}, {}, unitWindows()), std::invalid_argument);
+}
+
+}  // namespace
