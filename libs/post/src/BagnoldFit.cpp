@@ -187,7 +187,7 @@ BagnoldFit fitBagnold(std::vector<double> const& z, std::vector<double> const& v
     Eigen::Matrix3d const covariance = (best / (n - 3)) * normal.inverse();
     auto const error = [&](int i) {
         double const c = covariance(i, i);
-        return std::isfinite(c) && c > 0 ? std::sqrt(c) : (best == 0 ? 0.0 : HUGE_VAL);
+        return std::isfinite(c) && c > 0 ? std::sqrt(c) : (best == 0 ? 0.0 : std::nan(""));
     };
     fit.surfaceVelocityError = error(0);
     fit.coefficientError = error(1);

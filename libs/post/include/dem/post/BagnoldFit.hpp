@@ -33,7 +33,7 @@ struct BagnoldFit {
 
     // Free exponent: v = vs - C (H - z)^n.
     double exponent = 0;        ///< n
-    double exponentError = 0;   ///< its standard error (0 for an exact fit)
+    double exponentError = 0;   ///< its standard error (0 for an exact fit; NaN where the data fix no n, e.g. a flow at rest)
     double surfaceVelocity = 0; ///< vs
     double surfaceVelocityError = 0;
     double coefficient = 0;     ///< C (equals A for a Bagnold profile without slip)
