@@ -92,7 +92,7 @@ void report(post::SteadyState const& r, double tau, double window, std::ostream&
         } else if (r.windows.size() < 2) {
             log << " (fewer than two windows: run longer or use a shorter window)";
         }
-        log << "\n";
+        log << "; averageFrom in the report: t = " << number(r.averageFrom) << " s, the middle of the run (a fallback)\n";
     }
     if (r.noiseLimited) {
         log << application << ": warning: the window means are too noisy to resolve the tolerance (the standard "

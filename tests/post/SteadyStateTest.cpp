@@ -55,6 +55,7 @@ TEST(SteadyState, ExponentialRelaxationIsSteadyAtTheRightWindow) {
     EXPECT_EQ(r.steadyWindow, 4);
     EXPECT_FALSE(r.hasBoundary);
     EXPECT_DOUBLE_EQ(r.startOf(r.steadyWindow), 4.0);
+    EXPECT_DOUBLE_EQ(r.averageFrom, 4.0);
     EXPECT_FALSE(r.noiseLimited);
 }
 
@@ -126,7 +127,9 @@ TEST(SteadyState, TooShortAndBadInput) {
     EXPECT_TRUE(std::isnan(r.startOf(-1)));
     // A run still drifting at its end is not steady.
     auto const growing = sample([](double t) { return 1 + t; }, 6, 10);
-    EXPECT_FALSE(detectSteadyState(growing.t, growing.v, {}, {}, unitWindows()).steady());
+    auto const drifting = detectSteadyState(growing.t, growing.v, {}, {}, unitWindows());
+    EXPECT_FALSE(drifting.steady());
+    EXPECT_DOUBLE_EQ(drifting.averageFrom, 3.0);  // the fallback: the second half of the run, 0 to 6
     auto bad = unitWindows();
     bad.windowLength = 0;
     EXPECT_THROW(detectSteadyState(ke.t, ke.v, {}, {}, bad), std::invalid_argument);

@@ -128,6 +128,7 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
         out.steadyBoundary = boundaryBlocks.mean();
         out.steadyBoundaryError = boundaryBlocks.error();
     }
+    out.averageFrom = out.steady() ? out.startOf(out.steadyWindow) : t0 + 0.5 * (keTime.back() - t0);
     if (out.windows.size() >= 2) {
         auto const& a = out.windows[out.windows.size() - 2];
         auto const& b = out.windows.back();

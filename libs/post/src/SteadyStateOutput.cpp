@@ -64,6 +64,7 @@ caseio::Dictionary steadyStateReport(SteadyState const& r, SteadyStateDict const
     d.set("steady", r.steady());
     d.set("steadyWindow", r.steadyWindow);
     setNumber(d, "steadyTime", r.startOf(r.steadyWindow));
+    d.set("averageFrom", r.averageFrom);
     setNumber(d, "steadyKE", r.steadyKE);
     setNumber(d, "steadyKEError", r.steadyKEError);
     setNumber(d, "steadyBoundary", r.steadyBoundary);

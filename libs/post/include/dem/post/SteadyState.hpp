@@ -58,6 +58,9 @@ struct SteadyState {
     double steadyKEError = std::numeric_limits<double>::quiet_NaN();
     double steadyBoundary = std::numeric_limits<double>::quiet_NaN();
     double steadyBoundaryError = std::numeric_limits<double>::quiet_NaN();
+    /// Where averages should start: the start of the steady state; when there is none, the middle
+    /// of the run (a fallback the scripts use so that a short run is still analysed, and say so).
+    double averageFrom = 0;
 
     bool steady() const { return steadyWindow >= 0; }
     /// The start of a window, or NaN for -1.

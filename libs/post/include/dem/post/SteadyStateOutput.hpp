@@ -17,7 +17,8 @@
 ///
 /// `postProcessing/steadyState/report` (a dictionary): the settings, tau, windowLength [s],
 /// windows; keSteadyWindow keSteadyTime boundarySteadyWindow boundarySteadyTime steadyWindow
-/// steadyTime steady (-1 and nan for what was not found); steadyKE steadyKEError steadyBoundary
+/// steadyTime steady (-1 and nan for what was not found); averageFrom (steadyTime, or the middle of
+/// the run when it is not steady); steadyKE steadyKEError steadyBoundary
 /// steadyBoundaryError (over the steady windows); noiseLimited; lastKEChange.
 
 #include "dem/caseio/Dictionary.hpp"
