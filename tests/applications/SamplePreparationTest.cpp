@@ -23,10 +23,10 @@ using dem::test::writeText;
 constexpr double confiningStress = 1000.0;  // Pa, written in the dictionary below
 constexpr double stressTolerance = 0.2;     // a 150-grain box is anisotropic; the paper's sample uses 0.05
 
-void writeCase(fs::path const& root, int seed) {
+void writeCase(fs::path const& root, int seed, std::string const& extra = "") {
     writeText(root / "system" / "packGeneratorDict",
               "nGrains 150;\ndMin 0.8e-3;\ndMax 1.6e-3;\nconfiningStress 1000;\nstressTolerance 0.2;\nseed " +
-                  std::to_string(seed) + ";\nmaxTime 0.1;\nkineticEnergyThreshold 1e-4;\n");
+                  std::to_string(seed) + ";\nmaxTime 0.1;\nkineticEnergyThreshold 1e-4;\n" + extra);
     writeText(root / "system" / "baseGlueDict", "kineticEnergyThreshold 1e-3;\nminSettlingTime 1e-3;\n");
     writeText(root / "constant" / "granularProperties", "rho 2600;\nkn 1e6;\nkt 8e5;\ngammaN 0.5;\ngammaT 0.5;\nmu 0.4;\n");
     writeText(root / "constant" / "capillaryProperties", "model richefeu;\ncohesionStress 117.52;\nviscosity 0.2;\n");
@@ -102,6 +102,25 @@ TEST_F(SamplePreparation, SameSeedGivesTheSamePacking) {
     EXPECT_EQ(a.id, b.id);
     EXPECT_EQ(a.radius, b.radius);
     EXPECT_EQ(a.position, b.position);  // bit for bit
+}
+
+TEST_F(SamplePreparation, FrictionWhileCompactingGivesALooserPackingWithFewerContacts) {
+    ASSERT_EQ(packResult_->status, 0) << packResult_->output;
+    TemporaryCase rough("samplePreparationFriction");
+    writeCase(rough.path(), 4, "compactionFriction 0.5;\n");
+    auto const r = runApplication("packGenerator", "-case " + rough.path().string() + " -quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    auto const smooth = dem::caseio::Dictionary::read(run_->path() / "constant" / "packing" / "packingReport");
+    auto const frictional = dem::caseio::Dictionary::read(rough.path() / "constant" / "packing" / "packingReport");
+    EXPECT_EQ(frictional.scalar("compactionFriction"), 0.5);
+    // Measured with seeds 4 and 5 (150 grains): frictionless 0.549 / 0.560, Z 3.75 / 3.67;
+    // mu = 0.5: 0.535 / 0.532, Z 2.64 / 2.68.
+    double const phi = frictional.scalar("packingFraction");
+    EXPECT_LT(phi, smooth.scalar("packingFraction") - 0.005);
+    EXPECT_GT(phi, 0.48);
+    EXPECT_LT(frictional.scalar("coordinationNumber"), smooth.scalar("coordinationNumber") - 0.5);
+    Eigen::Vector3d const stress = frictional.vector("wallStress");
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(stress[a], confiningStress, stressTolerance * confiningStress) << a;
 }
 
 TEST_F(SamplePreparation, AnExistingPackingIsNotOverwrittenUnasked) {

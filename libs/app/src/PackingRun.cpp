@@ -33,6 +33,7 @@ struct PackingSettings {
     Index grains = 0;
     double dMin = 0.0, dMax = 0.0;
     double confiningStress = 0.0;
+    double compactionStress = 0.0;  ///< stage 1 target [Pa]; unloaded to confiningStress after
     std::uint64_t seed = 1;
     double compactionFriction = 0.0;
     Eigen::Vector3d boxShape{1.0, 1.0, 1.0};
@@ -42,7 +43,9 @@ struct PackingSettings {
     double deltaT = 1.2e-7;
     double wallSpeed = 0.5;
     double responseTime = 2e-5;
-    double dragTime = 0.0;
+    double integralTime = 2e-4;
+    double unloadingTime = 1e-3;
+    double dragTime = 1e-4;
     double stressTolerance = 0.1;
     double kineticEnergyThreshold = 1e-4;
     double checkInterval = 1e-4;
@@ -50,7 +53,7 @@ struct PackingSettings {
     bool binary = true;
 };
 
-PackingSettings readPackingSettings(caseio::CaseDirectory const& run, std::ostream& log) {
+PackingSettings readPackingSettings(caseio::CaseDirectory const& run, double normalStiffness, std::ostream& log) {
     Dictionary const d = run.systemDict("packGeneratorDict");
     PackingSettings s;
     s.grains = d.integer("nGrains", Range::closed(1, 5e7));
@@ -58,18 +61,28 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, std::ostre
     s.dMax = d.scalar("dMax", Range::positive());
     if (s.dMax < s.dMin) throw d.errorAt("dMax", "'dMax' must be >= 'dMin'");
     s.confiningStress = d.scalar("confiningStress", Range::positive());
+    // Stage 1 compacts at a stress whose overlaps are about 1e-3 d_min (P d_min / k_n = 1e-3), where
+    // the grains rearrange sqrt(compactionStress / confiningStress) times faster; stage 2 unloads to
+    // confiningStress (README: the packing fraction this gives against a direct compaction).
+    s.compactionStress = d.scalarOr("compactionStress", std::max(s.confiningStress, 1e-3 * normalStiffness / s.dMin),
+                                    Range::positive());
+    if (s.compactionStress < s.confiningStress) {
+        throw d.errorAt("compactionStress", "'compactionStress' must be >= 'confiningStress' (the packing is unloaded to it)");
+    }
     s.seed = static_cast<std::uint64_t>(d.integerOr("seed", 1, Range::nonNegative()));
     s.compactionFriction = d.scalarOr("compactionFriction", 0.0, Range::nonNegative());
     s.boxShape = d.vectorOr("boxShape", Eigen::Vector3d(1, 1, 1));
     if (!(s.boxShape.minCoeff() > 0.0)) throw d.errorAt("boxShape", "'boxShape' needs three lengths > 0 (ratios x:y:z)");
     s.initialPackingFraction = d.scalarOr("initialPackingFraction", 0.3, Range::open(0.0, 0.45));
     s.geometricPackingFraction =
-        d.scalarOr("geometricPackingFraction", s.compactionFriction == 0.0 ? 0.7 : 0.55, Range::open(0.0, 0.75));
+        d.scalarOr("geometricPackingFraction", s.compactionFriction == 0.0 ? 0.58 : 0.55, Range::open(0.0, 0.75));
     s.geometricTolerance = d.scalarOr("geometricTolerance", 5e-4, Range::open(0.0, 0.1));
     s.deltaT = d.scalarOr("deltaT", 1.2e-7, Range::positive());
     s.wallSpeed = d.scalarOr("wallSpeed", 0.5, Range::positive());
     s.responseTime = d.scalarOr("responseTime", 2e-5, Range::positive());
-    s.dragTime = d.scalarOr("dragTime", 0.0, Range::nonNegative());
+    s.integralTime = d.scalarOr("integralTime", 10.0 * s.responseTime, Range::nonNegative());
+    s.dragTime = d.scalarOr("dragTime", 1e-4, Range::nonNegative());
+    s.unloadingTime = d.scalarOr("unloadingTime", 1e-3, Range::nonNegative());
     s.stressTolerance = d.scalarOr("stressTolerance", 0.1, Range::open(0.0, 1.0));
     s.kineticEnergyThreshold = d.scalarOr("kineticEnergyThreshold", 1e-4, Range::positive());
     s.checkInterval = d.scalarOr("checkInterval", 1e-4, Range::positive());
@@ -83,8 +96,8 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, std::ostre
 
 int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, PackingOptions const& options) {
     auto const wallStart = std::chrono::steady_clock::now();
-    PackingSettings const s = readPackingSettings(run, log);
     GranularProperties granular = readGranularProperties(run, log);
+    PackingSettings const s = readPackingSettings(run, granular.normalStiffness, log);
     fs::path const target = run.constantDir() / "packing";
     if (fs::exists(target / "particles.vtp") && !options.overwrite) {
         throw InputError("constant/packing/particles.vtp exists; run with -overwrite to replace it");
@@ -141,11 +154,13 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     if (geometric.jammed) walls.holding = {true, true, true};
     walls.stiffness = granular.normalStiffness;
     walls.damping = granular.normalDamping;
-    walls.targetStress = s.confiningStress;
+    walls.targetStress = s.compactionStress;
     walls.maxSpeed = s.wallSpeed;
     walls.responseTime = s.responseTime;
     walls.dragTime = s.dragTime;
     walls.deadband = 0.5 * s.stressTolerance;
+    walls.restartBand = s.stressTolerance;
+    walls.integralTime = s.integralTime;
 
     solver::RunControl rc;
     rc.deltaT = s.deltaT;
@@ -153,6 +168,7 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     rc.energyEvery = std::max<Index>(1, std::llround(s.checkInterval / s.deltaT));
     rc.skin = 0.1 * s.dMin;
     rc.progressSeconds = options.quiet ? 1e300 : 5.0;
+    rc.maxEnergyGain = 0.0;  // the moving walls do work that the energy check does not count
 
     granular.friction = s.compactionFriction;  // the friction used while compacting
     CapillaryProperties const dry;              // compaction is dry (no gravity, no bridges)
@@ -162,6 +178,8 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     Eigen::Vector3d stress = Eigen::Vector3d::Zero();
     double coordination = 0.0, packingFraction = 0.0, normalizedKE = 0.0;
     Eigen::Vector3d lower, upper;
+    double stage1Time = 0.0, stage1Fraction = 0.0;
+    int stage = s.compactionStress > s.confiningStress ? 1 : 2;
     solver::Scene* const scenePtr = &scene;
     try {
         withContactLaw(granular, dry, [&](auto const& law) {
@@ -177,8 +195,26 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
                 coordination = 2.0 * static_cast<double>(e.contacts) / mobile;
                 normalizedKE = e.normalizedKE;
                 bool const holding = w.holding[0] && w.holding[1] && w.holding[2];
-                double const error = (stress / s.confiningStress - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff();
-                converged = holding && error <= s.stressTolerance && e.normalizedKE <= s.kineticEnergyThreshold;
+                double const stageTarget = w.targetStress;
+                double const error = (stress / stageTarget - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff();
+                // The kinetic energy of rearranging grains scales with the stress (v^2 ~ sigma / rho):
+                // stage 1 is as quiet, relative to its stress, as stage 2 must be.
+                double const threshold = s.kineticEnergyThreshold * stageTarget / s.confiningStress;
+                bool const quiet = holding && error <= s.stressTolerance && e.normalizedKE <= threshold;
+                if (quiet && stage == 1 && s.compactionStress > s.confiningStress) {
+                    char line[300];
+                    std::snprintf(line, sizeof line,
+                                  "Stage 1 done at t = %.4g s: packing fraction %.4f, coordination %.3f at %.4g Pa; "
+                                  "unloading to %.4g Pa over %.3g s\n",
+                                  loop.time(), packingFraction, coordination, stageTarget, s.confiningStress, s.unloadingTime);
+                    log << line << std::flush;
+                    stage1Time = loop.time();
+                    stage1Fraction = packingFraction;
+                    stage = 2;
+                    w.unloadTo(s.confiningStress, s.unloadingTime);
+                    return false;
+                }
+                converged = quiet && stageTarget == s.confiningStress;
                 return converged;
             };
             observers.progress = [&](solver::Progress const& pr) {
@@ -228,6 +264,9 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     report.set("packingFraction", packingFraction);
     report.set("wallStress", Eigen::Vector3d(stress));
     report.set("confiningStress", s.confiningStress);
+    report.set("compactionStress", s.compactionStress);
+    report.set("compactionStressTime", stage1Time);
+    report.set("compactionStressPackingFraction", stage1Fraction);
     report.set("coordinationNumber", coordination);
     report.set("compactionFriction", s.compactionFriction);
     report.set("boxMin", Eigen::Vector3d(lower));

@@ -16,6 +16,7 @@
 /// where the packing is far softer than its wall contacts, the walls still close in at a useful
 /// rate; a jammed, stiff packing is approached without overshooting.
 
+#include "dem/boundary/BackgroundDrag.hpp"
 #include "dem/core/ParticleArrays.hpp"
 
 #include <Eigen/Core>
@@ -36,15 +37,35 @@ struct ServoWalls {
     double targetStress = 0.0;   ///< [Pa]
     double maxSpeed = 0.0;       ///< [m/s]
     double responseTime = 0.0;   ///< T [s]
-    /// Background drag of the preparation, F = -m v / dragTime on every mobile grain (0: none). A
-    /// numerical aid that drains the kinetic energy the moving walls inject, so that the packing
-    /// reaches its static state sooner; a static packing does not depend on it.
+    /// Background drag of the preparation, F = -m v / dragTime on every mobile grain (0: none);
+    /// see BackgroundDrag.hpp.
     double dragTime = 0.0;       ///< [s]
     /// Relative stress error within which the walls stand still, so that they stop feeding the
     /// packing energy once it holds the target (0: always corrected).
     double deadband = 0.0;
+    /// Relative stress error beyond which standing walls move again (0: the dead band). A band wider
+    /// than the dead band keeps the walls from flickering in and out of it, each restart a kick.
+    double restartBand = 0.0;
+    /// Integral time T_i of the servo (0: proportional only). A packing that creeps (rearranges under
+    /// the stress) needs a steady wall speed that a proportional law gives only with a steady error:
+    /// the integral term supplies it, and the stress reaches its target.
+    double integralTime = 0.0;  ///< [s]
+    /// Unloading: while targetStress is above unloadTarget it falls geometrically, by the factor
+    /// unloadTarget / targetStress over unloadTime, so that the walls withdraw slowly enough for the
+    /// packing to follow (a sudden release would turn its elastic energy into a burst of motion).
+    double unloadTarget = 0.0;  ///< [Pa], 0: no unloading
+    double unloadRate = 0.0;    ///< d ln(target) / dt while unloading [1/s]
+
+    /// Start unloading from the present target to `target` over `duration`.
+    void unloadTo(double target, double duration) {
+        unloadTarget = target;
+        unloadRate = duration > 0.0 ? std::log(targetStress / target) / duration : 0.0;
+        if (unloadRate <= 0.0) targetStress = target;
+        integral.fill(0.0);
+    }
 
     std::array<bool, 3> holding{};         ///< the axis has reached its target once
+    std::array<bool, 3> standing{};        ///< the axis' walls stand still (within the dead band)
     Eigen::Vector3d smoothedStress = Eigen::Vector3d::Zero();  ///< stress averaged over T [Pa]
     Eigen::Vector3d speed = Eigen::Vector3d::Zero();  ///< inward speed of each axis' walls [m/s]
     std::array<double, 6> wallForce{};     ///< this step: x-, x+, y-, y+, z-, z+ [N]
@@ -79,9 +100,9 @@ struct ServoWalls {
     void apply(ParticleArrays& p, Eigen::Matrix3Xd const& velocity, double /*dt*/) {
         wallForce.fill(0.0);
         wallContacts.fill(0);
+        applyBackgroundDrag(p, velocity, dragTime);
         for (Index i = 0; i < p.size(); ++i) {
             if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
-            if (dragTime > 0.0) p.force.col(i) -= (p.mass[i] / dragTime) * velocity.col(i);
             double const r = p.radius[i];
             for (int a = 0; a < 3; ++a) {
                 double const x = p.position(a, i);
@@ -108,6 +129,9 @@ struct ServoWalls {
 
     /// The servo: set each axis' wall speed from its stress and move the walls by it.
     void move(double dt) {
+        if (unloadTarget > 0.0 && targetStress > unloadTarget) {
+            targetStress = std::max(unloadTarget, targetStress * std::exp(-unloadRate * dt));
+        }
         double const weight = std::min(1.0, dt / responseTime);
         for (int a = 0; a < 3; ++a) {
             auto const k = static_cast<std::size_t>(a);
@@ -133,9 +157,22 @@ struct ServoWalls {
             double const m = modulus[k] > 0.0 ? modulus[k] : contactModulus;
             // Strain rate that removes the stress error in one response time, at the measured modulus.
             double const error = targetStress - smoothedStress[a];
-            double const u = std::abs(error) <= deadband * targetStress
-                                 ? 0.0  // close enough: the walls stand still and the packing comes to rest
-                                 : std::clamp(0.5 * length * error / (m * responseTime), -maxSpeed, maxSpeed);
+            double const relative = std::abs(error) / targetStress;
+            if (standing[k]) {
+                standing[k] = relative <= std::max(deadband, restartBand);
+            } else {
+                standing[k] = relative <= deadband;
+            }
+            double u = 0.0;  // standing: close enough, the walls stand still and the packing comes to rest
+            if (standing[k]) {
+                integral[k] = 0.0;
+            } else {
+                double const gain = 0.5 * length / (m * responseTime);
+                double const wanted = gain * (error + (integralTime > 0.0 ? integral[k] / integralTime : 0.0));
+                u = std::clamp(wanted, -maxSpeed, maxSpeed);
+                // Anti-windup: the integral grows only while the walls are not at their top speed.
+                if (integralTime > 0.0 && std::abs(wanted) < maxSpeed) integral[k] += error * dt;
+            }
             speed[a] = u;
             lower[a] += u * dt;
             upper[a] -= u * dt;
@@ -146,6 +183,7 @@ struct ServoWalls {
     std::array<double, 3> referenceLength{};  ///< box length at the last modulus update [m]
     std::array<double, 3> referenceStress{};  ///< smoothed stress then [Pa]
     std::array<double, 3> sinceUpdate{};      ///< time since [s]
+    std::array<double, 3> integral{};         ///< integral of the stress error [Pa s]
 };
 
 }  // namespace dem::boundary

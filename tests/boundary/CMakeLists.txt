@@ -1,0 +1,1 @@
+dem_add_test(boundary ServoWallsTest dem::boundary)
