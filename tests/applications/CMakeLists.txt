@@ -3,11 +3,11 @@ dem_add_test(applications HelpTest dem::application)
 dem_add_test(applications SamplePreparationTest dem::application)
 # The tests run the executables in bin/, as a user's script would.
 foreach(t WetFlowSolverTest HelpTest SamplePreparationTest)
-  add_dependencies(test_applications_${t} wetFlowSolver packGenerator baseGlue layerProfile forcePdf)
+  add_dependencies(test_applications_${t} wetFlowSolver packGenerator baseGlue layerProfile forcePdf steadyState)
 endforeach()
-# layerProfile and forcePdf on hand-made lattice cases (tests/post/LatticeCase.hpp).
-foreach(t LayerProfileTest ForcePdfTest)
+# layerProfile, forcePdf and steadyState on hand-made lattice cases (tests/post/LatticeCase.hpp).
+foreach(t LayerProfileTest ForcePdfTest AnalysisToolsTest)
   dem_add_test(applications ${t} dem::application dem::post)
   target_include_directories(test_applications_${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/post)
-  add_dependencies(test_applications_${t} layerProfile forcePdf)
+  add_dependencies(test_applications_${t} layerProfile forcePdf steadyState)
 endforeach()

@@ -1,4 +1,4 @@
-// Each of the five executables answers -help with its purpose and options (issue 2, "Done when"),
+// Each of the six executables answers -help with its purpose and options (issue 2, "Done when"),
 // and an unknown option is one clear error with a non-zero exit.
 
 #include "ApplicationTestSupport.hpp"
@@ -23,8 +23,9 @@ TEST_P(Help, RejectsAnUnknownOption) {
     EXPECT_NE(r.output.find("nonsenseOption"), std::string::npos) << r.output;
 }
 
-INSTANTIATE_TEST_SUITE_P(FiveApplications, Help,
-                         ::testing::Values("packGenerator", "baseGlue", "wetFlowSolver", "layerProfile", "forcePdf"));
+INSTANTIATE_TEST_SUITE_P(SixApplications, Help,
+                         ::testing::Values("packGenerator", "baseGlue", "wetFlowSolver", "layerProfile", "forcePdf",
+                                           "steadyState"));
 
 TEST(Help, PostProcessingApplicationsOfferTimeSelection) {
     for (char const* app : {"layerProfile", "forcePdf"}) {
