@@ -180,6 +180,7 @@ int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostrea
         withContactLaw(granular, capillary, [&](auto const& law) {
             using Law = std::decay_t<decltype(law)>;
             solver::TimeLoop<Law> loop(law, rc, scene);
+            loop.sortGrainsInSpace(true);  // cache locality; 0/ keeps the ids, not the packing's order
             solver::Observers observers;
             observers.stopWhen = [&](solver::EnergySample const& e) {
                 finalKE = e.normalizedKE;

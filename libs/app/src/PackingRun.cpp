@@ -185,6 +185,7 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
         withContactLaw(granular, dry, [&](auto const& law) {
             using Law = std::decay_t<decltype(law)>;
             solver::TimeLoop<Law, boundary::ServoWalls> loop(law, rc, *scenePtr, walls);
+            loop.sortGrainsInSpace(true);  // cache locality: the packing keeps its ids, not its order
             auto const mobile = static_cast<double>(scenePtr->particles.mobileCount());
             solver::Observers observers;
             observers.stopWhen = [&](solver::EnergySample const& e) {
