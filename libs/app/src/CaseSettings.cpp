@@ -97,6 +97,7 @@ ControlSettings readControl(caseio::CaseDirectory const& run, std::ostream& log)
     c.maxStepTravel = d.scalarOr("maxStepTravel", 0.02, Range::positive());
     c.maxEnergyGain = d.scalarOr("maxEnergyGain", 2.0, Range::nonNegative());
     c.threads = static_cast<int>(d.integerOr("threads", 0, Range::closed(0, 1024)));
+    c.sortGrains = d.booleanOr("sortGrains", true);
     d.warnUnknown(log, {"application"});
     return c;
 }

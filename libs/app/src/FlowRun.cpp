@@ -279,6 +279,7 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
             using Law = std::decay_t<decltype(law)>;
             solver::TimeLoop<Law> loop(law, rc, scene);
             loop.setThreads(control.threads);
+            loop.sortGrainsInSpace(control.sortGrains);
             loop.run(observers, energy.empty());
             auto const& phases = loop.phaseTimes();
             double total = 0.0;

@@ -62,6 +62,7 @@ struct ControlSettings {
     double maxStepTravel = 0.02;           ///< failure: |v| dt / smallest radius
     double maxEnergyGain = 2.0;            ///< failure: energy created beyond gravity's work / (N <m> g <d>/2)
     int threads = 0;                       ///< pair-loop threads, 0: automatic
+    bool sortGrains = true;                ///< sort the grains in space at each list rebuild
 };
 
 GranularProperties readGranularProperties(caseio::CaseDirectory const& run, std::ostream& log);

@@ -7,6 +7,7 @@
 /// grains, VelocityVerlet::beginStep; gravity and secondHalf another, endStep).
 /// The loop knows no file format: frames, energy samples and progress go to callbacks.
 
+#include "dem/core/SampleMeans.hpp"
 #include "dem/neighbour/PairLoop.hpp"
 #include "dem/neighbour/VerletList.hpp"
 #include "dem/solver/RunControl.hpp"
@@ -370,19 +371,13 @@ private:
 
     void computeScales() {
         auto const& p = scene_.particles;
-        double massSum = 0.0, diameterSum = 0.0;
-        mobile_ = 0;
-        minRadius_ = std::numeric_limits<double>::infinity();
-        for (Index i = 0; i < p.size(); ++i) {
-            minRadius_ = std::min(minRadius_, p.radius[i]);
-            if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
-            ++mobile_;
-            massSum += p.mass[i];
-            diameterSum += 2.0 * p.radius[i];
-        }
+        minRadius_ = p.radius.minCoeff();
         minDiameter_ = 2.0 * minRadius_;
-        meanMass_ = mobile_ > 0 ? massSum / static_cast<double>(mobile_) : 0.0;
-        meanDiameter_ = mobile_ > 0 ? diameterSum / static_cast<double>(mobile_) : 0.0;
+        mobile_ = p.mobileCount();
+        // The means do not depend on the order of the grains (sampleMeans sums by id).
+        SampleMeans const means = mobile_ > 0 ? sampleMeans(p) : SampleMeans{};
+        meanMass_ = means.meanMass;
+        meanDiameter_ = means.meanDiameter;
         double const g = scene_.gravity.acceleration.norm();
         gravityScale_ = g > 0.0 ? g : 9.81;  // the energy unit of a scene without gravity uses standard g
     }

@@ -1,0 +1,1 @@
+dem_add_test(core SampleMeansTest dem::core)
