@@ -94,6 +94,12 @@ void report(post::SteadyState const& r, double tau, double window, std::ostream&
         }
         log << "; averageFrom in the report: t = " << number(r.averageFrom) << " s, the middle of the run (a fallback)\n";
     }
+    if (r.arrested()) {
+        log << application << ": the flow stopped: every window from t = " << number(r.startOf(r.arrestedWindow))
+            << " s on has a mean normalizedKE below restThreshold (arrested)\n";
+    } else if (r.neverFlowed) {
+        log << application << ": every window has a mean normalizedKE below restThreshold: the flow never started\n";
+    }
     if (r.noiseLimited) {
         log << application << ": warning: the window means are too noisy to resolve the tolerance (the standard "
             << "error of their change exceeds half of it): longer windows, or more rows in energy.dat\n";

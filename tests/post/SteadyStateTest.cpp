@@ -95,6 +95,35 @@ TEST(SteadyState, RestBeforeTheFlowIsNotSteady) {
     EXPECT_EQ(r.keWindow, 6);  // the relaxation from t = 3 is the T = 0.5 one above, 3 windows later
 }
 
+TEST(SteadyState, AFlowThatStopsIsArrestedNotSteady) {
+    // KE = 0.15 exp(-t / 0.2) (a wet flow that stops, as the reduced study's 25 degrees did):
+    // window means m_k = 0.15 (0.2) e^(-5k) (1 - e^(-5)) = 0.0298 e^(-5k): 0.0298, 2.0e-4, 1.4e-6, ...
+    // below 1e-3 from window 1 on; the relative changes stay at e^-5 - 1 = -99 %, so never steady.
+    auto const ke = sample([](double t) { return 0.15 * std::exp(-t / 0.2); }, 6, 1000);
+    auto const r = detectSteadyState(ke.t, ke.v, {}, {}, unitWindows());
+    EXPECT_NEAR(r.windows[1].keMean, 0.15 * 0.2 * std::exp(-5.0) * (1 - std::exp(-5.0)), 1e-6);
+    EXPECT_FALSE(r.steady());
+    EXPECT_TRUE(r.arrested());
+    EXPECT_EQ(r.arrestedWindow, 1);
+    EXPECT_FALSE(r.neverFlowed);
+    // A higher threshold (0.05) calls every window at rest: it never flowed, it did not stop.
+    auto high = unitWindows();
+    high.restThreshold = 0.05;
+    auto const still = detectSteadyState(ke.t, ke.v, {}, {}, high);
+    EXPECT_FALSE(still.arrested());
+    EXPECT_TRUE(still.neverFlowed);
+    // 0 turns the check off.
+    auto off = unitWindows();
+    off.restThreshold = 0.0;
+    EXPECT_FALSE(detectSteadyState(ke.t, ke.v, {}, {}, off).arrested());
+    // A flow that stops and starts again (the 27 degree run) is not arrested.
+    auto const again = sample([](double t) { return t < 3 ? 0.15 * std::exp(-t / 0.2) : 0.5; }, 6, 1000);
+    EXPECT_FALSE(detectSteadyState(again.t, again.v, {}, {}, unitWindows()).arrested());
+    // The steady relaxation to 1 above is not arrested either.
+    auto const flowing = sample([](double t) { return 1 - std::exp(-t / 0.8); }, 10, 1000);
+    EXPECT_FALSE(detectSteadyState(flowing.t, flowing.v, {}, {}, unitWindows()).arrested());
+}
+
 TEST(SteadyState, NoisyRelaxationIsSteadyAtTheSameWindow) {
     // The T = 0.8 relaxation with 5 % noise on every sample, 10,000 samples per window: the window
     // means scatter by 5e-4, far below the margins (0.035 and 0.0097 against 0.02), so the answer

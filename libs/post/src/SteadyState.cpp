@@ -65,6 +65,7 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
     if (!(s.keTolerance > 0)) throw std::invalid_argument("the kinetic energy tolerance must be > 0");
     if (!(s.boundaryTolerance >= 0)) throw std::invalid_argument("the boundary tolerance must be >= 0");
     if (s.boundaryWindows < 1) throw std::invalid_argument("the boundary needs one window or more");
+    if (!(s.restThreshold >= 0)) throw std::invalid_argument("the rest threshold must be >= 0");
 
     double const t0 = keTime.front(), w = s.windowLength;
     // Full windows only; a slack of 1e-9 W lets a run that ends on a window's end keep it.
@@ -109,6 +110,14 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
                 win.boundaryStable = win.boundarySpread <= s.boundaryTolerance;
             }
         }
+    }
+    if (s.restThreshold > 0) {
+        double const rest = s.restThreshold;
+        int const atRest = firstFromWhichAllPass(out.windows, [rest](SteadyWindow const& x) { return x.keMean < rest; });
+        // At rest from the first window on: it never flowed (too short a run, or an angle below
+        // the one at which the sample starts), which is not a flow that stopped.
+        out.neverFlowed = atRest == 0;
+        out.arrestedWindow = atRest > 0 ? atRest : -1;
     }
     out.keWindow = firstFromWhichAllPass(out.windows, [](SteadyWindow const& x) { return x.keSteady; });
     if (out.hasBoundary) {

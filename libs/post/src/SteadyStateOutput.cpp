@@ -27,6 +27,7 @@ SteadyStateDict readSteadyStateDict(caseio::Dictionary const& dict, std::ostream
         dict.scalarOr("boundaryTolerance", s.settings.boundaryTolerance, Range::nonNegative());
     s.settings.boundaryWindows =
         static_cast<int>(dict.integerOr("boundaryWindows", s.settings.boundaryWindows, Range::closed(1, 1000)));
+    s.settings.restThreshold = dict.scalarOr("restThreshold", s.settings.restThreshold, Range::nonNegative());
     dict.warnUnknown(log);
     return s;
 }
@@ -53,6 +54,7 @@ caseio::Dictionary steadyStateReport(SteadyState const& r, SteadyStateDict const
     d.set("keTolerance", dict.settings.keTolerance);
     d.set("boundaryTolerance", dict.settings.boundaryTolerance);
     d.set("boundaryWindows", dict.settings.boundaryWindows);
+    d.set("restThreshold", dict.settings.restThreshold);
     d.set("tau", tau);
     d.set("windowLength", dict.windowByTau * tau);
     d.set("windows", static_cast<std::int64_t>(r.windows.size()));
@@ -62,6 +64,10 @@ caseio::Dictionary steadyStateReport(SteadyState const& r, SteadyStateDict const
     d.set("boundarySteadyWindow", r.boundaryWindow);
     setNumber(d, "boundarySteadyTime", r.startOf(r.boundaryWindow));
     d.set("steady", r.steady());
+    d.set("arrested", r.arrested());
+    d.set("arrestedWindow", r.arrestedWindow);
+    setNumber(d, "arrestedTime", r.startOf(r.arrestedWindow));
+    d.set("neverFlowed", r.neverFlowed);
     d.set("steadyWindow", r.steadyWindow);
     setNumber(d, "steadyTime", r.startOf(r.steadyWindow));
     d.set("averageFrom", r.averageFrom);

@@ -17,6 +17,12 @@
 /// for correlated samples). When the standard error of the relative change between the last two
 /// windows exceeds keTolerance / 2, the windows are too short to resolve the tolerance:
 /// `noiseLimited` says so.
+///
+/// Arrest: a flow that stops is not "steady" by the 2 % rule (its kinetic energy keeps falling by
+/// orders of magnitude). It is `arrested` from the first window on which every window to the end
+/// has a mean normalised kinetic energy below `restThreshold` (default 1e-3: baseGlue calls a
+/// sample settled at 1e-4; a flowing chute holds 0.1 and more), after a window that was not;
+/// a run at rest from its first window on `neverFlowed`.
 
 #include <limits>
 #include <vector>
@@ -28,6 +34,7 @@ struct SteadyStateSettings {
     double keTolerance = 0.02;       ///< relative change of the window means, > 0
     double boundaryTolerance = 1.0;  ///< spread of the boundary's window means (units of the boundary series)
     int boundaryWindows = 3;         ///< >= 1
+    double restThreshold = 1e-3;     ///< mean KE below which a window is at rest (0: no arrest check)
 };
 
 struct SteadyWindow {
@@ -48,6 +55,8 @@ struct SteadyState {
     int keWindow = -1;        ///< the window from which the kinetic energy stopped drifting; -1: not yet
     int boundaryWindow = -1;  ///< likewise the boundary; -1: not yet (or no boundary series)
     int steadyWindow = -1;    ///< max of the two when both are found
+    int arrestedWindow = -1;  ///< the window from which every window is at rest, after one that was not; -1: not arrested
+    bool neverFlowed = false; ///< every window at rest (the flow never started)
     bool noiseLimited = false;
     bool hasBoundary = false;  ///< a boundary series was given
     /// Over the windows from steadyWindow to the end (NaN when not steady): the mean of the window
@@ -63,6 +72,7 @@ struct SteadyState {
     double averageFrom = 0;
 
     bool steady() const { return steadyWindow >= 0; }
+    bool arrested() const { return arrestedWindow >= 0; }
     /// The start of a window, or NaN for -1.
     double startOf(int window) const;
 };

@@ -8,6 +8,7 @@
 ///     keTolerance        0.02;  // largest relative change of the mean KE between consecutive windows (> 0)
 ///     boundaryTolerance  1;     // largest spread of the plug boundary's window means, in <d> (>= 0)
 ///     boundaryWindows    3;     // how many windows that spread is taken over (>= 1)
+///     restThreshold      1e-3;  // mean normalizedKE below which a window is at rest (0: no arrest check)
 ///
 /// `postProcessing/steadyState/windows.dat`, one row per window, columns
 ///     window start end keSamples keMean keError keChange keSteady boundarySamples boundaryMean
@@ -17,7 +18,8 @@
 ///
 /// `postProcessing/steadyState/report` (a dictionary): the settings, tau, windowLength [s],
 /// windows; keSteadyWindow keSteadyTime boundarySteadyWindow boundarySteadyTime steadyWindow
-/// steadyTime steady (-1 and nan for what was not found); averageFrom (steadyTime, or the middle of
+/// steadyTime steady, arrested arrestedWindow arrestedTime (the flow stopped: every window from
+/// there on at rest) (-1 and nan for what was not found); averageFrom (steadyTime, or the middle of
 /// the run when it is not steady); steadyKE steadyKEError steadyBoundary
 /// steadyBoundaryError (over the steady windows); noiseLimited; lastKEChange.
 
