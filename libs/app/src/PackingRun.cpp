@@ -158,12 +158,8 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     walls.maxSpeed = s.wallSpeed;
     walls.responseTime = s.responseTime;
     walls.dragTime = s.dragTime;
-    // Stage 1 is unloaded afterwards, so its stress need not be precise: the walls stand still
-    // within the whole tolerance and move again beyond twice it, which lets a packing that creeps
-    // near its target come to rest instead of being pushed on. Stage 2 holds half the tolerance.
-    bool const twoStages = s.compactionStress > s.confiningStress;
-    walls.deadband = (twoStages ? 1.0 : 0.5) * s.stressTolerance;
-    walls.restartBand = (twoStages ? 2.0 : 1.0) * s.stressTolerance;
+    walls.deadband = 0.5 * s.stressTolerance;
+    walls.restartBand = s.stressTolerance;
     walls.integralTime = s.integralTime;
 
     solver::RunControl rc;
@@ -202,11 +198,10 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
                 bool const holding = w.holding[0] && w.holding[1] && w.holding[2];
                 double const stageTarget = w.targetStress;
                 double const error = (stress / stageTarget - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff();
-                double const tolerance = stage == 1 ? w.restartBand : s.stressTolerance;
                 // The kinetic energy of rearranging grains scales with the stress (v^2 ~ sigma / rho):
                 // stage 1 is as quiet, relative to its stress, as stage 2 must be.
                 double const threshold = s.kineticEnergyThreshold * stageTarget / s.confiningStress;
-                bool const quiet = holding && error <= tolerance && e.normalizedKE <= threshold;
+                bool const quiet = holding && error <= s.stressTolerance && e.normalizedKE <= threshold;
                 if (quiet && stage == 1 && s.compactionStress > s.confiningStress) {
                     char line[300];
                     std::snprintf(line, sizeof line,
@@ -218,8 +213,6 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
                     stage1Fraction = packingFraction;
                     stage = 2;
                     w.unloadTo(s.confiningStress, s.unloadingTime);
-                    w.deadband = 0.5 * s.stressTolerance;
-                    w.restartBand = s.stressTolerance;
                     return false;
                 }
                 converged = quiet && stageTarget == s.confiningStress;
