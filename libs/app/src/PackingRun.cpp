@@ -202,7 +202,7 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
                 // stage 1 is as quiet, relative to its stress, as stage 2 must be.
                 double const threshold = s.kineticEnergyThreshold * stageTarget / s.confiningStress;
                 bool const quiet = holding && error <= s.stressTolerance && e.normalizedKE <= threshold;
-                if (quiet && stage == 1 && s.compactionStress > s.confiningStress) {
+                if (quiet && stage == 1) {
                     char line[300];
                     std::snprintf(line, sizeof line,
                                   "Stage 1 done at t = %.4g s: packing fraction %.4f, coordination %.3f at %.4g Pa; "
