@@ -2,7 +2,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(sceneBenchmark SceneBenchmark.cpp)
-target_link_libraries(sceneBenchmark PRIVATE dem::solver)
+target_link_libraries(sceneBenchmark PRIVATE dem::solver dem::application)
 
 add_executable(microBenchmarks MicroBenchmarks.cpp)
 target_link_libraries(microBenchmarks PRIVATE dem::solver benchmark::benchmark)

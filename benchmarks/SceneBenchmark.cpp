@@ -8,12 +8,21 @@
 //
 //   sceneBenchmark [--law dry|wet|both] [--steps N] [--develop N] [--repeat N] [--threads N]
 //                  [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged]
+//                  [--case DIR | --dry-case DIR --wet-case DIR]
+// (--case DIR: start from the latest time folder of a wetFlowSolver case instead of the built
+// scene, e.g. a real flow made by etc/benchmark/makeFlowStates; --dry-case and --wet-case give
+// each law its own case. No development steps are run on a case's state unless --develop is
+// given; the pair history of contacts.vtp is kept.)
 // (--lagged: the dashpots see v_{n+1/2} instead of the predicted v_{n+1}; --no-sort: grains are
 // not sorted in space at rebuilds)
 
 #include "ChuteScene.hpp"
 
+#include "dem/app/CaseSettings.hpp"
+#include "dem/app/SceneIO.hpp"
+#include "dem/caseio/CaseDirectory.hpp"
 #include "dem/contact/Laws.hpp"
+#include "dem/core/SampleMeans.hpp"
 #include "dem/neighbour/PairLoop.hpp"
 #include "dem/solver/TimeLoop.hpp"
 
@@ -26,6 +35,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,7 +55,9 @@ struct Options {
     int repeat = 3;
     int threads = 1;
     Index mobile = 19600;
+    bool developGiven = false;
     std::string lammps;
+    std::string dryCase, wetCase;
     bool sort = true;
     bool lagged = false;
 };
@@ -76,7 +89,8 @@ double engineBytes(solver::Scene const& s, Loop const& loop) {
 }
 
 /// The developed state as a LAMMPS data file (atom_style sphere: id type diameter density x y z,
-/// then velocities with the angular velocity), type 2 for the fixed base.
+/// then velocities with the angular velocity), type 2 for the fixed base. LAMMPS ids are 1 .. N in
+/// storage order (a case's ids may start at 0, which LAMMPS refuses).
 void writeLammpsData(solver::Scene const& s, std::string const& file) {
     auto const& p = s.particles;
     std::ofstream out(file);
@@ -90,13 +104,13 @@ void writeLammpsData(solver::Scene const& s, std::string const& file) {
     out << "0 " << s.box.periodX << " xlo xhi\n0 " << s.box.periodY << " ylo yhi\n"
         << zlo - 1e-3 << " " << zhi + 20e-3 << " zlo zhi\n\nAtoms # sphere\n\n";
     for (Index i = 0; i < p.size(); ++i) {
-        out << p.id[static_cast<std::size_t>(i)] << " " << (p.fixed[static_cast<std::size_t>(i)] ? 2 : 1) << " "
+        out << i + 1 << " " << (p.fixed[static_cast<std::size_t>(i)] ? 2 : 1) << " "
             << 2.0 * p.radius[i] << " " << bench::rho << " " << p.position(0, i) << " " << p.position(1, i) << " "
             << p.position(2, i) << "\n";
     }
     out << "\nVelocities\n\n";
     for (Index i = 0; i < p.size(); ++i) {
-        out << p.id[static_cast<std::size_t>(i)] << " " << p.velocity(0, i) << " " << p.velocity(1, i) << " " << p.velocity(2, i)
+        out << i + 1 << " " << p.velocity(0, i) << " " << p.velocity(1, i) << " " << p.velocity(2, i)
             << " " << p.angularVelocity(0, i) << " " << p.angularVelocity(1, i) << " " << p.angularVelocity(2, i) << "\n";
     }
 }
@@ -106,21 +120,41 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
 }
 
+/// The latest time folder of a case as the benchmark's scene: the case's domain and inclination,
+/// the benchmark's density, its pair history from contacts.vtp.
+solver::Scene caseScene(std::string const& dir) {
+    std::ostringstream log;
+    caseio::CaseDirectory const run(dir);
+    Box const box = app::readDomain(run, log);
+    auto const gravity = app::readGravity(run, log);
+    auto const latest = run.latestTime();
+    if (!latest) throw std::runtime_error(dir + ": no time folder");
+    solver::Scene scene = app::readScene(*latest, box, log);
+    scene.particles.setDensity(bench::rho);
+    scene.gravity = boundary::Gravity::inclined(gravity.magnitude, gravity.inclination);
+    scene.step = 0;
+    scene.originStep = 0;
+    std::cout << "scene from " << dir << "/" << latest->name << ": " << scene.particles.size() << " grains, "
+              << scene.history.size() << " pairs of history, inclination " << gravity.inclination << " degrees\n";
+    return scene;
+}
+
 template <class Law>
-void benchmark(char const* name, Options const& o) {
+void benchmark(char const* name, Options const& o, std::string const& caseDir) {
     Law const law = bench::paperLaw<Law>();
     bench::ChuteSpec spec;
     spec.mobile = o.mobile;
-    solver::Scene scene = bench::chuteScene(spec);
+    solver::Scene scene = caseDir.empty() ? bench::chuteScene(spec) : caseScene(caseDir);
+    Index const develop = caseDir.empty() || o.developGiven ? o.develop : 0;
     solver::RunControl control;
     control.deltaT = bench::dt;
     control.skin = bench::skin;
-    control.endStep = o.develop;
+    control.endStep = develop;
     if (o.lagged) control.dampingVelocity = integrate::DampingVelocity::lagged;
     // Develop: contacts, bridges and rebuilds of a sheared, agitated pile.
     {
         solver::TimeLoop<Law> loop(law, control, scene);
-        while (loop.step() < o.develop) loop.advance();
+        while (loop.step() < develop) loop.advance();
         scene.history = neighbour::activePairs(loop.neighbours(), scene.particles, nullptr);
         scene.hasForces = false;
     }
@@ -189,7 +223,13 @@ int main(int argc, char** argv) {
         };
         if (arg == "--law") o.law = next();
         else if (arg == "--steps") o.steps = std::stoll(next());
-        else if (arg == "--develop") o.develop = std::stoll(next());
+        else if (arg == "--develop") {
+            o.develop = std::stoll(next());
+            o.developGiven = true;
+        }
+        else if (arg == "--case") o.dryCase = o.wetCase = next();
+        else if (arg == "--dry-case") o.dryCase = next();
+        else if (arg == "--wet-case") o.wetCase = next();
         else if (arg == "--repeat") o.repeat = std::stoi(next());
         else if (arg == "--threads") o.threads = std::stoi(next());
         else if (arg == "--mobile") o.mobile = std::stoll(next());
@@ -198,7 +238,7 @@ int main(int argc, char** argv) {
         else if (arg == "--lagged") o.lagged = true;
         else {
             std::cerr << "usage: sceneBenchmark [--law dry|wet|both] [--steps N] [--develop N] [--repeat N] [--threads N]"
-                         " [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged]\n";
+                         " [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged] [--case DIR | --dry-case DIR --wet-case DIR]\n";
             return 2;
         }
     }
@@ -207,7 +247,7 @@ int main(int argc, char** argv) {
 #else
     o.threads = 1;
 #endif
-    if (o.law == "dry" || o.law == "both") benchmark<contact::DryContact>("dry", o);
-    if (o.law == "wet" || o.law == "both") benchmark<contact::WetContact>("wet", o);
+    if (o.law == "dry" || o.law == "both") benchmark<contact::DryContact>("dry", o, o.dryCase);
+    if (o.law == "wet" || o.law == "both") benchmark<contact::WetContact>("wet", o, o.wetCase);
     return 0;
 }
