@@ -46,8 +46,18 @@ struct ContactLaw {
         s.bridge = 0;
     }
 
+    /// The law's constants of one pair, a function of the radii only (the bridge's pull and decay
+    /// rate; empty for a dry law), which the pair loop keeps per listed pair between list builds.
+    using PairConstants = typename Cohesion::Constants;
+    PairConstants pairConstants(double radiusI, double radiusJ) const { return cohesion.constants(radiusI, radiusJ); }
+
     /// The force on i for one pair, updating the pair's state (spring, bridge) for time step dt.
     PairForce operator()(PairGeometry const& g, PairKinematics const& k, PairState& s, double dt) const {
+        return (*this)(g, k, s, dt, pairConstants(g.radiusI, g.radiusJ));
+    }
+    /// The same with the pair's constants given (pairConstants(R_i, R_j)): the same bits.
+    PairForce operator()(PairGeometry const& g, PairKinematics const& k, PairState& s, double dt,
+                         [[maybe_unused]] PairConstants const& constants) const {
         PairForce f;
         if (g.gap < 0.0) {
             s.contact = 1;
@@ -62,7 +72,7 @@ struct ContactLaw {
             if (g.gap <= 0.0) s.bridge = 1;                           // forms (again) on contact
             else if (g.gap > cohesion.reach()) s.bridge = 0;          // breaks beyond d_rupt
             if (s.bridge != 0) {
-                f.normal += cohesion(g.gap, g.radiusI, g.radiusJ);
+                f.normal += cohesion(g.gap, constants);
                 if constexpr (hasViscous) f.normal += viscous(g.gap, k.separationRate, g.radiusI, g.radiusJ);
             }
         }

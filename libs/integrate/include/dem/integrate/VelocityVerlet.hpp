@@ -56,11 +56,11 @@ struct VelocityVerlet {
     /// predicted damping velocities (only when dampingVelocity is predicted: the lagged ones are
     /// p.velocity itself, nothing is copied) and the cleared force and torque accumulators, in one
     /// sweep over the grains. The arithmetic of each grain is that of the separate passes, so the
-    /// result is the same bit for bit. The buffers must have p's size. One thread: the pass is
-    /// bound by memory traffic, and a second parallel region per step costs more than it saves
-    /// wherever the cores are shared (measured, README "Performance").
+    /// result is the same bit for bit. The buffers must have p's size. Grains [begin, end) only
+    /// (end < 0: to the last), so that threads can each take a block of rows: every grain's
+    /// arithmetic is its own, and the result does not depend on how the grains are cut.
     void beginStep(ParticleArrays& p, double dt, Box const& box, Eigen::Matrix3Xd& velocity,
-                   Eigen::Matrix3Xd& angularVelocity) const {
+                   Eigen::Matrix3Xd& angularVelocity, Index begin = 0, Index end = -1) const {
         double const half = 0.5 * dt;
         bool const predict = dampingVelocity == DampingVelocity::predicted;
         bool const px = box.periodicX(), py = box.periodicY();
@@ -76,7 +76,7 @@ struct VelocityVerlet {
         double const* __restrict__ const im = p.invMass.data();
         double const* __restrict__ const ii = p.invInertia.data();
         std::uint8_t const* __restrict__ const fixed = p.fixed.data();
-        for (Index i = 0; i < n; ++i) {
+        for (Index i = begin; i < (end < 0 ? n : end); ++i) {
             Index const a = 3 * i;
             if (fixed[i] == 0) {
                 double const km = half * im[i], ki = half * ii[i];
@@ -106,8 +106,9 @@ struct VelocityVerlet {
         }
     }
 
-    /// The last pass of a step, fused (TimeLoop): F += m g on the mobile grains, then secondHalf.
-    void endStep(ParticleArrays& p, double dt, Eigen::Vector3d const& gravity) const {
+    /// The last pass of a step, fused (TimeLoop): F += m g on the mobile grains, then secondHalf;
+    /// grains [begin, end) only (end < 0: to the last).
+    void endStep(ParticleArrays& p, double dt, Eigen::Vector3d const& gravity, Index begin = 0, Index end = -1) const {
         double const half = 0.5 * dt;
         Index const n = p.size();
         double* __restrict__ const v = p.velocity.data();
@@ -119,7 +120,7 @@ struct VelocityVerlet {
         double const* __restrict__ const ii = p.invInertia.data();
         std::uint8_t const* __restrict__ const fixed = p.fixed.data();
         double const g[3] = {gravity.x(), gravity.y(), gravity.z()};
-        for (Index i = 0; i < n; ++i) {
+        for (Index i = begin; i < (end < 0 ? n : end); ++i) {
             if (fixed[i] != 0) continue;
             Index const a = 3 * i;
             double const km = half * im[i], ki = half * ii[i];

@@ -54,7 +54,7 @@ template <class Law>
 PairLoopStatistics pairRows(Law const& law, VerletList& list, ParticleArrays& p, NearestImage const& image,
                             Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity, double dt,
                             PairForceRecord* record, Index rowBegin, Index rowEnd, Index directEnd, double* spillForce,
-                            double* spillTorque) {
+                            double* spillTorque, typename Law::PairConstants const* constants) {
     PairLoopStatistics stats;
     auto const* const offsets = list.offsets().data();
     auto const* const partners = list.neighbours().data();
@@ -95,7 +95,12 @@ PairLoopStatistics pairRows(Law const& law, VerletList& list, ParticleArrays& p,
             contact::PairGeometry const geometry{separation * inverse, distance - touching, ri, rj};
             auto const kinematics = contact::pairKinematics(geometry, velocity.col(i), velocity.col(j),
                                                             angularVelocity.col(i), angularVelocity.col(j));
-            contact::PairForce const f = law(geometry, kinematics, state, dt);
+            contact::PairForce const f = [&] {
+                if constexpr (Law::hasCohesion) {
+                    if (constants != nullptr) return law(geometry, kinematics, state, dt, constants[k]);
+                }
+                return law(geometry, kinematics, state, dt);
+            }();
             Eigen::Vector3d const fij = f.normal * geometry.normal + f.tangential;
             Eigen::Vector3d const turn = geometry.normal.cross(f.tangential);  // tau_i = -a_i n x f_t
             forceI += fij;
@@ -137,7 +142,9 @@ PairLoopStatistics pairRows(Law const& law, VerletList& list, ParticleArrays& p,
 
 /// Add the pair forces and torques of `law` to p.force and p.torque, using the velocities
 /// `velocity` and `angularVelocity` in the dashpots (the predicted or the lagged ones), and update
-/// every pair's state. With a record, also keep every listed pair's force.
+/// every pair's state. With a record, also keep every listed pair's force. `constants`, where
+/// given, holds law.pairConstants(R_i, R_j) of every listed pair (fillPairConstants, after each
+/// build): the same forces, without the square roots and divisions of the bridge's constants.
 ///
 /// Threads (OpenMP): the rows are cut into one contiguous block per thread with about equal
 /// numbers of pairs (VerletList::partition, fixed at each rebuild). A thread writes the forces on
@@ -147,7 +154,8 @@ PairLoopStatistics pairRows(Law const& law, VerletList& list, ParticleArrays& p,
 template <class Law>
 PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleArrays& p, Box const& box,
                                      Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity,
-                                     double dt, PairForceRecord* record = nullptr) {
+                                     double dt, PairForceRecord* record = nullptr,
+                                     typename Law::PairConstants const* constants = nullptr) {
     if (record != nullptr) {
         record->normalForce.assign(list.pairCount(), 0.0);
         record->tangentialForce.assign(list.pairCount(), Eigen::Vector3d::Zero());
@@ -156,7 +164,8 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
     Index const n = p.size();
     int const threads = list.threadCount();
     if (threads <= 1 || static_cast<Index>(list.offsets().size()) != n + 1) {
-        return detail::pairRows(law, list, p, image, velocity, angularVelocity, dt, record, 0, n, n, nullptr, nullptr);
+        return detail::pairRows(law, list, p, image, velocity, angularVelocity, dt, record, 0, n, n, nullptr, nullptr,
+                                constants);
     }
     auto& blocks = list.partition();
 #ifdef _OPENMP
@@ -174,7 +183,7 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
             std::fill(b.spillTorque.begin(), b.spillTorque.end(), 0.0);
             b.statistics =
                 detail::pairRows(law, list, p, image, velocity, angularVelocity, dt, record, b.rowBegin, b.rowEnd, b.rowEnd,
-                                 b.spillForce.data(), b.spillTorque.data());
+                                 b.spillForce.data(), b.spillTorque.data(), constants);
         }
     }
     PairLoopStatistics stats;
@@ -189,6 +198,20 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
         }
     }
     return stats;
+}
+
+/// law.pairConstants(R_i, R_j) of the listed pairs of rows [rowBegin, rowEnd) into `constants`
+/// (sized to the list's pairs), for computePairForces until the next build.
+template <class Law>
+void fillPairConstants(Law const& law, VerletList const& list, ParticleArrays const& p,
+                       std::vector<typename Law::PairConstants>& constants, Index rowBegin, Index rowEnd) {
+    auto const& offsets = list.offsets();
+    auto const& partners = list.neighbours();
+    for (Index i = rowBegin; i < rowEnd; ++i) {
+        for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
+            constants[static_cast<std::size_t>(k)] = law.pairConstants(p.radius[i], p.radius[partners[static_cast<std::size_t>(k)]]);
+        }
+    }
 }
 
 }  // namespace dem::neighbour

@@ -109,7 +109,9 @@ public:
             // the pair history is left as it was (this evaluation is not a step).
             auto const history = list_.states();
             p.clearForces();
-            stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, p.velocity, p.angularVelocity, control_.deltaT);
+            refreshPairConstants();
+            stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, p.velocity, p.angularVelocity, control_.deltaT,
+                                                  nullptr, pairConstantsData());
             if constexpr (Walls::active) walls_.apply(p, p.velocity, control_.deltaT);
             list_.states() = history;
         }
@@ -144,7 +146,7 @@ public:
     std::size_t workspaceBytes() const {
         return static_cast<std::size_t>(contactForce_.size() + dampingVelocity_.size() + dampingAngularVelocity_.size()) *
                    sizeof(double) +
-               list_.workspaceBytes();
+               pairConstants_.capacity() * sizeof(typename Law::PairConstants) + list_.workspaceBytes();
     }
 
     /// One step: the named phases, with per-pair forces kept when `record` is given.
@@ -157,12 +159,16 @@ public:
                 dampingVelocity_.resize(3, p.size());
                 dampingAngularVelocity_.resize(3, p.size());
             }
-            integrator_.beginStep(p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_);
+            forEachBlock([&](Index begin, Index end) {
+                integrator_.beginStep(p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin, end);
+            });
         });
         timed(neighbourPhase, [&] { rebuildIfNeeded(); });
         timed(forcesPhase, [&] { computeForces(record); });
         timed(integratePhase, [&] {
-            integrator_.endStep(p, dt, scene_.gravity.acceleration);  // gravity, then secondHalf
+            forEachBlock([&](Index begin, Index end) {
+                integrator_.endStep(p, dt, scene_.gravity.acceleration, begin, end);  // gravity, then secondHalf
+            });
             if constexpr (Walls::active) walls_.move(dt);
         });
         ++scene_.step;
@@ -245,6 +251,29 @@ private:
         times_.seconds[phase] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
 
+    /// f(begin, end) over the grains, cut as the pair loop's rows are (VerletList::partition): with
+    /// several threads each takes its own block, so a thread integrates the grains whose forces
+    /// it summed, and they stay in its cache. A per-grain pass gives the same bits on any cut.
+    template <class F>
+    void forEachBlock(F&& f) {
+        auto const& blocks = list_.partition();
+        Index const n = scene_.particles.size();
+        int const threads = static_cast<int>(blocks.size());
+        if (threads <= 1 || blocks.back().rowEnd != n) {
+            f(Index{0}, n);
+            return;
+        }
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads)
+        {
+            auto const& b = blocks[static_cast<std::size_t>(omp_get_thread_num())];
+            f(b.rowBegin, b.rowEnd);
+        }
+#else
+        for (auto const& b : blocks) f(b.rowBegin, b.rowEnd);
+#endif
+    }
+
     void rebuildIfNeeded() {
         auto& p = scene_.particles;
         if (rebuildNext_ || list_.needsRebuild(p, scene_.box)) {
@@ -282,10 +311,28 @@ private:
     void computeForces(neighbour::PairForceRecord* record) {
         auto& p = scene_.particles;
         // The accumulators were cleared and the dashpot velocities set by beginStep.
+        refreshPairConstants();
         stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dashpotVelocity(), dashpotAngularVelocity(),
-                                              control_.deltaT, record);
+                                              control_.deltaT, record, pairConstantsData());
         if constexpr (Walls::active) walls_.apply(p, dashpotVelocity(), control_.deltaT);
         if (record != nullptr) contactForce_ = p.force;  // what particles.vtp stores as `force`; gravity comes in endStep
+    }
+
+    /// The law's per-pair constants (the bridge's pull and decay rate), computed once per list
+    /// build; a dry law has none and keeps no array.
+    void refreshPairConstants() {
+        if constexpr (Law::hasCohesion) {
+            if (constantsBuild_ == list_.buildCount()) return;
+            pairConstants_.resize(list_.pairCount());
+            forEachBlock([&](Index begin, Index end) {
+                neighbour::fillPairConstants(law_, list_, scene_.particles, pairConstants_, begin, end);
+            });
+            constantsBuild_ = list_.buildCount();
+        }
+    }
+    typename Law::PairConstants const* pairConstantsData() const {
+        if constexpr (Law::hasCohesion) return pairConstants_.data();
+        else return nullptr;
     }
 
     std::string where() const {
@@ -393,6 +440,8 @@ private:
     Eigen::Matrix3Xd dampingAngularVelocity_;
     Eigen::Matrix3Xd scratch_;
     std::vector<Index> order_;
+    std::vector<typename Law::PairConstants> pairConstants_;
+    long long constantsBuild_ = -1;
     neighbour::PairLoopStatistics stats_;
     PhaseTimes times_;
     bool rebuildNext_ = true;

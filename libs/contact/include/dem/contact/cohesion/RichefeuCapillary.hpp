@@ -33,12 +33,22 @@ struct RichefeuCapillary {
         return lambdaFactor * std::sqrt(bridgeVolume / (reduced * ratio));
     }
 
-    /// The capillary force (<= 0, attractive) at gap g on a bridged pair (eq. 3).
-    double operator()(double gap, double radiusI, double radiusJ) const {
-        double const pull = kappa * std::sqrt(radiusI * radiusJ);
-        if (gap <= 0.0) return -pull;
-        return -pull * std::exp(-gap / decayLength(radiusI, radiusJ));
+    /// What eq. 3 needs of a pair besides its gap, a function of the two radii only (symmetric in
+    /// them, bit for bit): the pair loop computes it once per list build, so that a step pays no
+    /// square root or division for it.
+    struct Constants {
+        double pull = 0.0;          ///< kappa sqrt(R_i R_j) [N]
+        double inverseDecay = 0.0;  ///< 1 / lambda [1/m]
+    };
+    Constants constants(double radiusI, double radiusJ) const {
+        return {kappa * std::sqrt(radiusI * radiusJ), 1.0 / decayLength(radiusI, radiusJ)};
     }
+    /// The capillary force (<= 0, attractive) at gap g on a bridged pair (eq. 3).
+    double operator()(double gap, Constants const& c) const {
+        if (gap <= 0.0) return -c.pull;
+        return -c.pull * std::exp(-gap * c.inverseDecay);
+    }
+    double operator()(double gap, double radiusI, double radiusJ) const { return (*this)(gap, constants(radiusI, radiusJ)); }
 };
 
 }  // namespace dem::contact

@@ -1,0 +1,114 @@
+// The fused integrator passes (VelocityVerlet::beginStep, endStep) on blocks of grains, as the
+// threads of TimeLoop run them: any cut gives the bits of one whole pass, and the fused passes
+// give the bits of the separate ones (firstHalf, wrap, dampingVelocities, secondHalf).
+
+#include "dem/core/Box.hpp"
+#include "dem/core/ParticleArrays.hpp"
+#include "dem/integrate/VelocityVerlet.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+
+using namespace dem;
+
+ParticleArrays randomGrains(Index n, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    ParticleArrays p;
+    p.resize(n);
+    for (Index i = 0; i < n; ++i) {
+        // Some grains just outside the periodic box, so that the wrap is exercised.
+        p.position.col(i) = Eigen::Vector3d(0.011 * u(rng) + 0.005, 0.011 * u(rng) + 0.005, 0.01 + 0.005 * u(rng));
+        p.velocity.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+        p.angularVelocity.col(i) = 100.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        p.force.col(i) = 1e-5 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        p.torque.col(i) = 1e-9 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        p.radius[i] = 5e-4 * (1.5 + 0.5 * u(rng));
+        p.fixed[static_cast<std::size_t>(i)] = (i % 7 == 3) ? 1 : 0;
+        p.id[static_cast<std::size_t>(i)] = i + 1;
+    }
+    p.setDensity(2600.0);
+    return p;
+}
+
+void expectSame(ParticleArrays const& a, ParticleArrays const& b, char const* what) {
+    EXPECT_EQ(a.position, b.position) << what;
+    EXPECT_EQ(a.velocity, b.velocity) << what;
+    EXPECT_EQ(a.angularVelocity, b.angularVelocity) << what;
+    EXPECT_EQ(a.force, b.force) << what;
+    EXPECT_EQ(a.torque, b.torque) << what;
+}
+
+TEST(VelocityVerletBlocks, AnyCutGivesTheBitsOfOneWholePass) {
+    Index const n = 101;
+    Box box;
+    box.periodX = box.periodY = 0.01;
+    Eigen::Vector3d const g(4.1, 0.0, -8.9);
+    double const dt = 1.2e-7;
+    for (auto mode : {integrate::DampingVelocity::predicted, integrate::DampingVelocity::lagged}) {
+        integrate::VelocityVerlet vv;
+        vv.dampingVelocity = mode;
+        ParticleArrays whole = randomGrains(n, 7);
+        ParticleArrays const start = whole;
+        Eigen::Matrix3Xd vWhole(3, n), wWhole(3, n);
+        vv.beginStep(whole, dt, box, vWhole, wWhole);
+        ParticleArrays afterBegin = whole;
+        whole.force = start.force;  // forces of "this step" for the second pass
+        whole.torque = start.torque;
+        vv.endStep(whole, dt, g);
+        for (Index cut : {Index{1}, Index{37}, Index{50}, Index{100}}) {
+            ParticleArrays blocks = start;
+            Eigen::Matrix3Xd v(3, n), w(3, n);
+            vv.beginStep(blocks, dt, box, v, w, cut, n);  // later block first: order does not matter
+            vv.beginStep(blocks, dt, box, v, w, 0, cut);
+            expectSame(blocks, afterBegin, "beginStep");
+            if (mode == integrate::DampingVelocity::predicted) {
+                EXPECT_EQ(v, vWhole);
+                EXPECT_EQ(w, wWhole);
+            }
+            blocks.force = start.force;
+            blocks.torque = start.torque;
+            vv.endStep(blocks, dt, g, 0, cut);
+            vv.endStep(blocks, dt, g, cut, n);
+            expectSame(blocks, whole, "endStep");
+        }
+    }
+}
+
+TEST(VelocityVerletBlocks, FusedPassesAreTheSeparateOnes) {
+    Index const n = 64;
+    Box box;
+    box.periodX = box.periodY = 0.01;
+    double const dt = 1.2e-7;
+    Eigen::Vector3d const g(0.0, 0.0, -9.81);
+    integrate::VelocityVerlet vv;
+    ParticleArrays fused = randomGrains(n, 11);
+    ParticleArrays separate = fused;
+    Eigen::Matrix3Xd v(3, n), w(3, n), vs, ws;
+    vv.beginStep(fused, dt, box, v, w);
+    vv.firstHalf(separate, dt);
+    for (Index i = 0; i < n; ++i) separate.position.col(i) = box.wrap(separate.position.col(i));
+    vv.dampingVelocities(separate, dt, vs, ws);
+    EXPECT_EQ(v, vs);
+    EXPECT_EQ(w, ws);
+    EXPECT_EQ(fused.position, separate.position);
+    EXPECT_EQ(fused.velocity, separate.velocity);
+    EXPECT_TRUE(fused.force.isZero(0.0));
+    EXPECT_TRUE(fused.torque.isZero(0.0));
+    // A new force, then the last pass against gravity plus secondHalf.
+    ParticleArrays const loaded = randomGrains(n, 12);
+    fused.force = separate.force = loaded.force;
+    fused.torque = separate.torque = loaded.torque;
+    vv.endStep(fused, dt, g);
+    for (Index i = 0; i < n; ++i) {
+        if (separate.fixed[static_cast<std::size_t>(i)] == 0) separate.force.col(i) += separate.mass[i] * g;
+    }
+    vv.secondHalf(separate, dt);
+    EXPECT_EQ(fused.velocity, separate.velocity);
+    EXPECT_EQ(fused.angularVelocity, separate.angularVelocity);
+}
+
+}  // namespace
