@@ -17,6 +17,8 @@ option(DEM_NATIVE "Tune for the build machine (-march=native)" OFF)
 option(DEM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; etc/robustness/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# sqrt without the errno branch (no code here reads errno): one compare and jump less per square root.
+add_compile_options(-fno-math-errno)
 if(DEM_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -7,6 +7,8 @@
 #include "dem/neighbour/PairLoop.hpp"
 #include "dem/neighbour/VerletList.hpp"
 
+#include "LatticeScene.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -27,32 +29,7 @@ contact::WetContact paperLaw() {
     return law;
 }
 
-/// A jittered 12 x 12 x 10 lattice at 1.2 mm, radii 0.55-0.65 mm (overlaps, bridges within reach,
-/// pairs beyond), periodic in x and y, the bottom layer fixed, random velocities and spins.
-void makeScene(ParticleArrays& p, Box& box) {
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    int const nx = 12, ny = 12, nz = 10;
-    double const spacing = 1.2e-3;
-    box.periodX = nx * spacing;
-    box.periodY = ny * spacing;
-    p.resize(nx * ny * nz);
-    Index i = 0;
-    for (int z = 0; z < nz; ++z)
-        for (int y = 0; y < ny; ++y)
-            for (int x = 0; x < nx; ++x, ++i) {
-                p.position.col(i) = Eigen::Vector3d((x + 0.5 + 0.05 * u(rng)) * spacing, (y + 0.5 + 0.05 * u(rng)) * spacing,
-                                                    (z + 0.5 + 0.05 * u(rng)) * spacing);
-                p.radius[i] = 0.55e-3 + 0.1e-3 * u(rng);
-                p.fixed[static_cast<std::size_t>(i)] = z == 0 ? 1 : 0;
-                p.id[static_cast<std::size_t>(i)] = 1000 - 2 * i;
-                if (z > 0) {
-                    p.velocity.col(i) = 0.05 * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
-                    p.angularVelocity.col(i) = 50.0 * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
-                }
-            }
-    p.setDensity(2600.0);
-}
+void makeScene(ParticleArrays& p, Box& box) { test::latticeScene(p, box); }
 
 struct Result {
     Eigen::Matrix3Xd force, torque;

@@ -3,14 +3,18 @@
 /// The one pair loop: every listed pair, its nearest image, the law, Newton's third law.
 /// Instantiated once per compiled contact law; no virtual call or allocation inside.
 
+#include "dem/contact/PairBatch.hpp"
 #include "dem/contact/PairForce.hpp"
 #include "dem/contact/PairGeometry.hpp"
 #include "dem/core/Box.hpp"
+#include "dem/core/Lanes.hpp"
 #include "dem/core/ParticleArrays.hpp"
 #include "dem/neighbour/VerletList.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #ifdef _OPENMP
@@ -47,14 +51,220 @@ struct NearestImage {
     }
 };
 
-/// Rows [rowBegin, rowEnd) of the pair loop. Forces on partners j < directEnd go straight to
-/// p.force and p.torque; those on j >= directEnd (rows of a later thread) go to the spill
-/// arrays, indexed from directEnd, which the caller adds in afterwards in a fixed order.
+/// One call's share of the pair loop: rows [rowBegin, rowEnd). Forces on partners j < directEnd
+/// go straight to p.force and p.torque; those on j >= directEnd (rows of a later thread) go to
+/// the spill arrays, indexed from directEnd, which the caller adds in afterwards in a fixed order.
+struct Rows {
+    VerletList& list;
+    ParticleArrays& p;
+    NearestImage const& image;
+    Eigen::Matrix3Xd const& velocity;
+    Eigen::Matrix3Xd const& angularVelocity;
+    double dt;
+    PairForceRecord* record;
+    Index rowBegin, rowEnd, directEnd;
+    double* spillForce;
+    double* spillTorque;
+};
+
+/// r_ij = r_i - r_j of a listed pair (nearest image) and |r_ij|^2.
+struct Separation {
+    double x, y, z, squared;
+};
+inline Separation separation(double const* position, Index j, double xi, double yi, double zi, NearestImage const& image) {
+    double dx = xi - position[3 * j], dy = yi - position[3 * j + 1];
+    double const dz = zi - position[3 * j + 2];
+    image.apply(dx, dy);
+    return {dx, dy, dz, dx * dx + dy * dy + dz * dz};
+}
+
+/// Whether a listed pair at |r_ij|^2 interacts, without a square root: touching, or held by a
+/// bridge within the law's reach. A pair that no longer does is released (spring, bridge).
 template <class Law>
-PairLoopStatistics pairRows(Law const& law, VerletList& list, ParticleArrays& p, NearestImage const& image,
-                            Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity, double dt,
-                            PairForceRecord* record, Index rowBegin, Index rowEnd, Index directEnd, double* spillForce,
-                            double* spillTorque, typename Law::PairConstants const* constants) {
+bool interacting(contact::PairState& state, double squared, double touching, double reach) {
+    double range = touching;
+    if constexpr (Law::hasCohesion) {
+        if (state.bridge != 0) range += reach;
+    }
+    if (squared > range * range) {
+        if (state.active()) Law::release(state);
+        return false;
+    }
+    return true;
+}
+
+/// Batched (the dry law): the listed pairs are tested in list order (no square root: apart, with no bridge
+/// that could hold them, is d^2 > (R_i + R_j (+ d_rupt if bridged))^2; those that no longer
+/// interact are released), and the interacting ones are gathered into a contact::PairBatch with
+/// their positions, velocities and history. A full batch is evaluated in loops over its pairs:
+/// geometry and kinematics, then the law (ContactLaw::evaluate), both without branches, so the
+/// compiler vectorises them and the processor overlaps many pairs' square roots and divisions
+/// (one pair at a time, each pair's long chain of dependent operations was the cost: in a flow
+/// nearly every contact slides). The forces are then added in list order, row by row, so each
+/// grain receives the same sums in the same order as in one plain pass over the list.
+template <class Law>
+PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
+    auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
+    constexpr int capacity = contact::PairBatch::capacity;
+    PairLoopStatistics stats;
+    auto const* const offsets = list.offsets().data();
+    auto const* const partners = list.neighbours().data();
+    auto* const states = list.states().data();
+    double const* const x = p.position.data();
+    double const* const radius = p.radius.data();
+    double const* const v = velocity.data();
+    double const* const w = angularVelocity.data();
+    double* const force = p.force.data();
+    double* const torque = p.torque.data();
+    double const reach = law.reach();
+
+    contact::PairBatch b;
+
+    // The row whose sums are open, and its sums.
+    Index open = -1;
+    double fix = 0.0, fiy = 0.0, fiz = 0.0, tix = 0.0, tiy = 0.0, tiz = 0.0;
+    auto closeRow = [&] {
+        if (open < 0) return;
+        force[3 * open] += fix;
+        force[3 * open + 1] += fiy;
+        force[3 * open + 2] += fiz;
+        torque[3 * open] += tix;
+        torque[3 * open + 1] += tiy;
+        torque[3 * open + 2] += tiz;
+    };
+
+    auto evaluate = [&] {
+        int const n = b.size;
+        b.padded();
+        // Geometry and kinematics (physics.md 3), lanes::width pairs at a time: n, g, the lever
+        // arms R - h/2, dg/dt = (v_i - v_j).n and v_t = v_rel - (v_rel.n) n with
+        // v_rel = (v_i - v_j) - (a_i w_i + a_j w_j) x n.
+        using lanes::load;
+        using lanes::Real;
+        using lanes::store;
+        for (int m = 0; m < n; m += lanes::width) {
+            Real const distance = lanes::sqrt(load(b.distance2 + m));
+            Real const inverse = 1.0 / distance;
+            Real const nx = load(b.dx + m) * inverse, ny = load(b.dy + m) * inverse, nz = load(b.dz + m) * inverse;
+            Real const ri = load(b.radiusI + m), rj = load(b.radiusJ + m);
+            Real const gap = distance - (ri + rj);
+            Real const overlap = lanes::max(-gap, Real{});
+            Real const ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
+            Real const dvx = load(b.dvx + m), dvy = load(b.dvy + m), dvz = load(b.dvz + m);
+            Real const ax = ai * load(b.wix + m) + aj * load(b.wjx + m);
+            Real const ay = ai * load(b.wiy + m) + aj * load(b.wjy + m);
+            Real const az = ai * load(b.wiz + m) + aj * load(b.wjz + m);
+            Real const rx = dvx - (ay * nz - az * ny);
+            Real const ry = dvy - (az * nx - ax * nz);
+            Real const rz = dvz - (ax * ny - ay * nx);
+            Real const rn = rx * nx + ry * ny + rz * nz;
+            store(b.nx + m, nx);
+            store(b.ny + m, ny);
+            store(b.nz + m, nz);
+            store(b.gap + m, gap);
+            store(b.armI + m, ai);
+            store(b.armJ + m, aj);
+            store(b.separationRate + m, dvx * nx + dvy * ny + dvz * nz);
+            store(b.vx + m, rx - rn * nx);
+            store(b.vy + m, ry - rn * ny);
+            store(b.vz + m, rz - rn * nz);
+        }
+        law.evaluate(b, dt, constants);
+        // The sums, in list order.
+        for (int m = 0; m < n; ++m) {
+            Index const i = b.row[m], j = b.partner[m];
+            auto const k = b.slot[m];
+            if (i != open) {
+                closeRow();
+                open = i;
+                fix = fiy = fiz = tix = tiy = tiz = 0.0;
+            }
+            double const nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
+            double const fn = b.normalForce[m], ftx = b.fx[m], fty = b.fy[m], ftz = b.fz[m];
+            double const fx = fn * nx + ftx, fy = fn * ny + fty, fz = fn * nz + ftz;
+            // tau_i = -a_i n x f_t, tau_j = -a_j n x f_t
+            double const cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
+            fix += fx;
+            fiy += fy;
+            fiz += fz;
+            double const ai = b.armI[m], aj = b.armJ[m];
+            tix -= ai * cx;
+            tiy -= ai * cy;
+            tiz -= ai * cz;
+            double* const fj = j < directEnd ? force + 3 * j : spillForce + 3 * (j - directEnd);
+            double* const tj = j < directEnd ? torque + 3 * j : spillTorque + 3 * (j - directEnd);
+            fj[0] -= fx;
+            fj[1] -= fy;
+            fj[2] -= fz;
+            tj[0] -= aj * cx;
+            tj[1] -= aj * cy;
+            tj[2] -= aj * cz;
+            auto& state = states[k];
+            state.tangentialSpring = Eigen::Vector3d(b.sx[m], b.sy[m], b.sz[m]);
+            state.contact = b.contact[m];
+            if constexpr (Law::hasCohesion) state.bridge = b.bridge[m];
+            double const gap = b.gap[m];
+            if (gap < 0.0) stats.addOverlap(-gap, std::min(b.radiusI[m], b.radiusJ[m]), i, j);
+            if (record != nullptr) {
+                record->normalForce[static_cast<std::size_t>(k)] = fn;
+                record->tangentialForce[static_cast<std::size_t>(k)] = Eigen::Vector3d(ftx, fty, ftz);
+            }
+        }
+        b.size = 0;
+    };
+
+    for (Index i = rowBegin; i < rowEnd; ++i) {
+        auto const begin = offsets[i], end = offsets[i + 1];
+        if (begin == end) continue;
+        double const xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+        double const ri = radius[i];
+        double const vix = v[3 * i], viy = v[3 * i + 1], viz = v[3 * i + 2];
+        double const wxi = w[3 * i], wyi = w[3 * i + 1], wzi = w[3 * i + 2];
+        for (auto k = begin; k < end; ++k) {
+            Index const j = partners[k];
+            auto& state = states[k];
+            double const rj = radius[j];
+            Separation const d = separation(x, j, xi, yi, zi, image);
+            if (!interacting<Law>(state, d.squared, ri + rj, reach)) continue;
+            double const ex = d.x, ey = d.y, ez = d.z, d2 = d.squared;
+            int const m = b.size++;
+            b.slot[m] = static_cast<std::int32_t>(k);
+            b.row[m] = static_cast<std::int32_t>(i);
+            b.partner[m] = static_cast<std::int32_t>(j);
+            b.radiusI[m] = ri;
+            b.radiusJ[m] = rj;
+            b.dx[m] = ex;
+            b.dy[m] = ey;
+            b.dz[m] = ez;
+            b.distance2[m] = d2;
+            b.dvx[m] = vix - v[3 * j];
+            b.dvy[m] = viy - v[3 * j + 1];
+            b.dvz[m] = viz - v[3 * j + 2];
+            b.wix[m] = wxi;
+            b.wiy[m] = wyi;
+            b.wiz[m] = wzi;
+            b.wjx[m] = w[3 * j];
+            b.wjy[m] = w[3 * j + 1];
+            b.wjz[m] = w[3 * j + 2];
+            b.sx[m] = state.tangentialSpring.x();
+            b.sy[m] = state.tangentialSpring.y();
+            b.sz[m] = state.tangentialSpring.z();
+            b.contact[m] = state.contact;
+            b.bridge[m] = state.bridge;
+            if (b.size == capacity) evaluate();
+        }
+    }
+    if (b.size > 0) evaluate();
+    closeRow();
+    return stats;
+}
+
+/// One pair at a time (the wet laws): a bridged pair that is apart does the bridge's work only.
+/// Batched with the contacts (pairRowsBatched) it did the contact part's work too, masked away,
+/// and the wet step was slower (4.2e6 against 5.0e6 particle-steps/s on the full-size wet flow).
+template <class Law>
+PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
+    auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
     PairLoopStatistics stats;
     auto const* const offsets = list.offsets().data();
     auto const* const partners = list.neighbours().data();
@@ -75,24 +285,12 @@ PairLoopStatistics pairRows(Law const& law, VerletList& list, ParticleArrays& p,
             Index const j = partners[k];
             auto& state = states[k];
             double const rj = radius[j];
-            double dx = xi - x[3 * j], dy = yi - x[3 * j + 1];
-            double const dz = zi - x[3 * j + 2];
-            image.apply(dx, dy);
-            double const distance2 = dx * dx + dy * dy + dz * dz;
+            Separation const d = separation(x, j, xi, yi, zi, image);
             double const touching = ri + rj;
-            // Early exit without a square root: apart, and no bridge that could still hold them.
-            double range = touching;
-            if constexpr (Law::hasCohesion) {
-                if (state.bridge != 0) range += reach;
-            }
-            if (distance2 > range * range) {
-                if (state.active()) Law::release(state);
-                continue;
-            }
-            double const distance = std::sqrt(distance2);
+            if (!interacting<Law>(state, d.squared, touching, reach)) continue;
+            double const distance = std::sqrt(d.squared);
             double const inverse = 1.0 / distance;
-            Eigen::Vector3d const separation(dx, dy, dz);
-            contact::PairGeometry const geometry{separation * inverse, distance - touching, ri, rj};
+            contact::PairGeometry const geometry{Eigen::Vector3d(d.x, d.y, d.z) * inverse, distance - touching, ri, rj};
             auto const kinematics = contact::pairKinematics(geometry, velocity.col(i), velocity.col(j),
                                                             angularVelocity.col(i), angularVelocity.col(j));
             contact::PairForce const f = [&] {
@@ -114,15 +312,7 @@ PairLoopStatistics pairRows(Law const& law, VerletList& list, ParticleArrays& p,
             tj[0] -= armJ * turn.x();
             tj[1] -= armJ * turn.y();
             tj[2] -= armJ * turn.z();
-            if (geometry.gap < 0.0) {
-                double const ratio = -geometry.gap / std::min(ri, rj);
-                if (ratio > stats.largestOverlapRatio) {
-                    stats.largestOverlapRatio = ratio;
-                    stats.overlapI = i;
-                    stats.overlapJ = j;
-                }
-                stats.largestOverlap = std::max(stats.largestOverlap, -geometry.gap);
-            }
+            if (geometry.gap < 0.0) stats.addOverlap(-geometry.gap, std::min(ri, rj), i, j);
             if (record != nullptr) {
                 record->normalForce[static_cast<std::size_t>(k)] = f.normal;
                 record->tangentialForce[static_cast<std::size_t>(k)] = f.tangential;
@@ -136,6 +326,14 @@ PairLoopStatistics pairRows(Law const& law, VerletList& list, ParticleArrays& p,
         torque[3 * i + 2] += torqueI.z();
     }
     return stats;
+}
+
+/// The rows of a law: batched for a dry law (every pair it evaluates is a contact), one pair at
+/// a time for a wet one.
+template <class Law>
+PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::PairConstants const* constants) {
+    if constexpr (Law::hasCohesion) return pairRowsOnePass(law, rows, constants);
+    else return pairRowsBatched(law, rows, constants);
 }
 
 }  // namespace detail
@@ -164,7 +362,7 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
     Index const n = p.size();
     int const threads = list.threadCount();
     if (threads <= 1 || static_cast<Index>(list.offsets().size()) != n + 1) {
-        return detail::pairRows(law, list, p, image, velocity, angularVelocity, dt, record, 0, n, n, nullptr, nullptr,
+        return detail::pairRows(law, detail::Rows{list, p, image, velocity, angularVelocity, dt, record, 0, n, n, nullptr, nullptr},
                                 constants);
     }
     auto& blocks = list.partition();
@@ -182,8 +380,10 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
             std::fill(b.spillForce.begin(), b.spillForce.end(), 0.0);
             std::fill(b.spillTorque.begin(), b.spillTorque.end(), 0.0);
             b.statistics =
-                detail::pairRows(law, list, p, image, velocity, angularVelocity, dt, record, b.rowBegin, b.rowEnd, b.rowEnd,
-                                 b.spillForce.data(), b.spillTorque.data(), constants);
+                detail::pairRows(law,
+                                 detail::Rows{list, p, image, velocity, angularVelocity, dt, record, b.rowBegin, b.rowEnd,
+                                              b.rowEnd, b.spillForce.data(), b.spillTorque.data()},
+                                 constants);
         }
     }
     PairLoopStatistics stats;

@@ -43,6 +43,21 @@ struct PairLoopStatistics {
     Index overlapI = -1;              ///< the pair with the largest ratio (indices)
     Index overlapJ = -1;
 
+    /// A pair (i, j) in contact with overlap h and smaller radius R_min. The ratio h / R_min is
+    /// divided out only where it may be a new largest (a statistic: a tie to an ulp may go either
+    /// way); one division per contact was measurable.
+    void addOverlap(double h, double smallerRadius, Index i, Index j) {
+        if (h > largestOverlapRatio * smallerRadius) {
+            double const ratio = h / smallerRadius;
+            if (ratio > largestOverlapRatio) {
+                largestOverlapRatio = ratio;
+                overlapI = i;
+                overlapJ = j;
+            }
+        }
+        largestOverlap = std::max(largestOverlap, h);
+    }
+
     /// Fold in the statistics of rows that come later (the first largest ratio wins, as in one pass).
     void merge(PairLoopStatistics const& later) {
         if (later.largestOverlapRatio > largestOverlapRatio) {

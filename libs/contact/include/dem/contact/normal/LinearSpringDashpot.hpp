@@ -1,6 +1,8 @@
 #pragma once
 /// \file LinearSpringDashpot.hpp
 
+#include "dem/core/Lanes.hpp"
+
 #include <algorithm>
 
 namespace dem::contact {
@@ -11,8 +13,10 @@ struct LinearSpringDashpot {
     double stiffness = 0.0;  ///< k_n [N/m]
     double damping = 0.0;    ///< gamma_n [N s/m]
 
-    double operator()(double overlap, double separationRate) const {
-        return std::max(0.0, stiffness * overlap - damping * separationRate);
+    /// On one pair (double) or on lanes of pairs (lanes::Real), the same arithmetic.
+    template <class T>
+    T operator()(T overlap, T separationRate) const {
+        return lanes::max(stiffness * overlap - damping * separationRate, T{} + 0.0);
     }
 };
 

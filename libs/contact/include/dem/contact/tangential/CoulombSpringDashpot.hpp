@@ -1,6 +1,8 @@
 #pragma once
 /// \file CoulombSpringDashpot.hpp
 
+#include "dem/core/Lanes.hpp"
+
 #include <Eigen/Core>
 
 #include <cmath>
@@ -18,25 +20,48 @@ struct CoulombSpringDashpot {
     double damping = 0.0;    ///< gamma_t [N s/m]
     double friction = 0.0;   ///< mu [-]
 
+    /// One pair on plain numbers (T = double), or `lanes::width` pairs at once (T = lanes::Real),
+    /// with the same arithmetic in each lane and no branch: n the unit normal, v the tangential
+    /// velocity, s the spring (updated), f the force (out).
+    template <class T>
+    void apply(T nx, T ny, T nz, T vx, T vy, T vz, T contactForce, double dt, T& sx, T& sy, T& sz, T& fx, T& fy,
+               T& fz) const {
+        // Rotate the spring into the current tangent plane, keeping its length (a zero spring, or
+        // one along n, is left at its projection: zero).
+        T const length2 = sx * sx + sy * sy + sz * sz;
+        T const along = sx * nx + sy * ny + sz * nz;
+        T px = sx - along * nx, py = sy - along * ny, pz = sz - along * nz;
+        T const projected2 = px * px + py * py + pz * pz;
+        T const one = T{} + 1.0;
+        T const stretch = lanes::select(projected2 > 0.0, lanes::sqrt(length2 / lanes::select(projected2 > 0.0, projected2, one)), one);
+        px = px * stretch + dt * vx;
+        py = py * stretch + dt * vy;
+        pz = pz * stretch + dt * vz;
+        T const tx = -stiffness * px - damping * vx;
+        T const ty = -stiffness * py - damping * vy;
+        T const tz = -stiffness * pz - damping * vz;
+        T const cap = friction * contactForce;
+        T const magnitude2 = tx * tx + ty * ty + tz * tz;
+        auto const slides = magnitude2 > cap * cap;
+        T const scale = cap / lanes::sqrt(lanes::select(slides, magnitude2, one));
+        fx = lanes::select(slides, tx * scale, tx);
+        fy = lanes::select(slides, ty * scale, ty);
+        fz = lanes::select(slides, tz * scale, tz);
+        // On the cap the spring is reset so that -k_t delta_t - gamma_t v_t = f_t (a pure
+        // dashpot, k_t = 0, keeps no stretch).
+        double const compliance = stiffness > 0.0 ? 1.0 / stiffness : 0.0;
+        sx = lanes::select(slides, -(fx + damping * vx) * compliance, px);
+        sy = lanes::select(slides, -(fy + damping * vy) * compliance, py);
+        sz = lanes::select(slides, -(fz + damping * vz) * compliance, pz);
+    }
+
     Eigen::Vector3d operator()(Eigen::Vector3d const& normal, Eigen::Vector3d const& tangentialVelocity,
                                double contactForce, double dt, Eigen::Vector3d& spring) const {
-        // Rotate the spring into the current tangent plane, keeping its length.
-        double const length2 = spring.squaredNorm();
-        if (length2 > 0.0) {
-            spring -= spring.dot(normal) * normal;
-            double const projected2 = spring.squaredNorm();
-            if (projected2 > 0.0) spring *= std::sqrt(length2 / projected2);
-        }
-        spring += dt * tangentialVelocity;
-        Eigen::Vector3d force = -stiffness * spring - damping * tangentialVelocity;
-        double const cap = friction * contactForce;
-        double const magnitude2 = force.squaredNorm();
-        if (magnitude2 > cap * cap) {
-            force *= cap / std::sqrt(magnitude2);
-            if (stiffness > 0.0) spring = -(force + damping * tangentialVelocity) / stiffness;
-            else spring.setZero();  // a pure dashpot keeps no stretch
-        }
-        return force;
+        double sx = spring.x(), sy = spring.y(), sz = spring.z(), fx, fy, fz;
+        apply(normal.x(), normal.y(), normal.z(), tangentialVelocity.x(), tangentialVelocity.y(), tangentialVelocity.z(),
+              contactForce, dt, sx, sy, sz, fx, fy, fz);
+        spring = Eigen::Vector3d(sx, sy, sz);
+        return {fx, fy, fz};
     }
 };
 

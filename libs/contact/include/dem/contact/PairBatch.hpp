@@ -1,0 +1,59 @@
+#pragma once
+/// \file PairBatch.hpp
+/// Up to `capacity` interacting pairs side by side, one array per quantity (structure of
+/// arrays), for the batched pair loop: the loop gathers the pairs' geometry, kinematics and
+/// history into it, the law evaluates them all in loops without branches that the compiler
+/// runs lanes::width pairs at a time (ContactLaw::evaluate), and the loop adds the forces in list order. A pair's
+/// arithmetic is that of ContactLaw::operator() for one pair.
+
+#include "dem/core/Lanes.hpp"
+
+#include <cstdint>
+
+namespace dem::contact {
+
+struct PairBatch {
+    static constexpr int capacity = 64;  ///< a whole number of lanes::width
+    int size = 0;
+    // Gathered by the pair loop: r_ij, |r_ij|^2, v_i - v_j, w_i, w_j.
+    alignas(64) double dx[capacity], dy[capacity], dz[capacity], distance2[capacity];
+    alignas(64) double dvx[capacity], dvy[capacity], dvz[capacity];
+    alignas(64) double wix[capacity], wiy[capacity], wiz[capacity], wjx[capacity], wjy[capacity], wjz[capacity];
+    // Set by the pair loop.
+    std::int32_t slot[capacity];     ///< the pair's list entry
+    std::int32_t row[capacity];      ///< grain i
+    std::int32_t partner[capacity];  ///< grain j
+    alignas(64) double nx[capacity], ny[capacity], nz[capacity];  ///< unit normal, from j to i
+    double gap[capacity];                             ///< g [m]
+    double radiusI[capacity], radiusJ[capacity];      ///< [m]
+    double armI[capacity], armJ[capacity];            ///< lever arms R - h/2 [m]
+    double separationRate[capacity];                  ///< dg/dt [m/s]
+    double vx[capacity], vy[capacity], vz[capacity];  ///< tangential velocity [m/s]
+    // The pair's history, read by the loop and updated by the law.
+    double sx[capacity], sy[capacity], sz[capacity];  ///< tangential spring [m]
+    std::uint8_t contact[capacity];
+    std::uint8_t bridge[capacity];
+    // Set by the law.
+    double normalForce[capacity];                     ///< F_n [N]
+    double fx[capacity], fy[capacity], fz[capacity];  ///< f_t [N]
+
+    /// Entries size .. the next whole number of lanes: pairs well apart, at rest and without
+    /// history, so that the lanes past the end compute finite numbers that nothing reads.
+    int padded() {
+        int const end = (size + lanes::width - 1) / lanes::width * lanes::width;
+        for (int m = size; m < end; ++m) {
+            dx[m] = 1.0;
+            dy[m] = dz[m] = 0.0;
+            distance2[m] = 1.0;
+            dvx[m] = dvy[m] = dvz[m] = 0.0;
+            wix[m] = wiy[m] = wiz[m] = wjx[m] = wjy[m] = wjz[m] = 0.0;
+            radiusI[m] = radiusJ[m] = 0.25;
+            sx[m] = sy[m] = sz[m] = 0.0;
+            slot[m] = row[m] = partner[m] = -1;
+            contact[m] = bridge[m] = 0;
+        }
+        return end;
+    }
+};
+
+}  // namespace dem::contact

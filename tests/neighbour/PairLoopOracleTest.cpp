@@ -1,0 +1,155 @@
+// The pair loop (batched for the dry law, one pair at a time for the wet laws, with and without
+// the per-pair constants) against a brute-force oracle: every pair of grains evaluated with the
+// law's one-pair operator(), PairGeometry and pairKinematics, its history kept by grain pair.
+// Over several evaluations (springs grow, slide on the Coulomb cap, bridges form and break) the
+// forces, torques and pair states agree to round-off.
+
+#include "dem/contact/Laws.hpp"
+#include "dem/neighbour/PairLoop.hpp"
+#include "dem/neighbour/VerletList.hpp"
+
+#include "LatticeScene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using namespace dem;
+
+template <class Law>
+Law paperLaw() {
+    Law law{};
+    law.normal = {1e6, 0.5};
+    law.tangential = {8e5, 0.5, 0.4};
+    if constexpr (Law::hasCohesion) {
+        law.cohesion.kappa = 117.52 * 1.0667e-3;
+        law.cohesion.bridgeVolume = 1.214e-12;
+        law.cohesion.ruptureDistance = contact::RichefeuCapillary::ruptureDistanceOf(1.214e-12, 0.0);
+    }
+    if constexpr (Law::hasViscous) law.viscous = {0.2, 1.0667e-6};
+    return law;
+}
+
+/// Smaller and faster than the threads test's lattice: some contacts slide.
+void makeScene(ParticleArrays& p, Box& box, unsigned seed) {
+    test::LatticeSpec spec;
+    spec.nx = spec.ny = 8;
+    spec.nz = 6;
+    spec.seed = seed;
+    spec.jitter = 0.06;
+    spec.speed = 0.2;
+    spec.spin = 200.0;
+    spec.firstId = 1;
+    spec.idStep = 1;
+    test::latticeScene(p, box, spec);
+}
+
+/// Every pair i < j (not two fixed grains), one at a time.
+template <class Law>
+struct Oracle {
+    Law law;
+    std::map<std::pair<Index, Index>, contact::PairState> states;
+
+    void evaluate(ParticleArrays& p, Box const& box, double dt) {
+        for (Index i = 0; i < p.size(); ++i) {
+            for (Index j = i + 1; j < p.size(); ++j) {
+                if (p.fixed[static_cast<std::size_t>(i)] != 0 && p.fixed[static_cast<std::size_t>(j)] != 0) continue;
+                auto& s = states[{i, j}];
+                Eigen::Vector3d const d = box.minimumImage(p.position.col(i) - p.position.col(j));
+                double range = p.radius[i] + p.radius[j];
+                if (s.bridge != 0) range += law.reach();
+                if (d.squaredNorm() > range * range) {
+                    Law::release(s);
+                    continue;
+                }
+                double const distance = d.norm();
+                contact::PairGeometry const g{d / distance, distance - (p.radius[i] + p.radius[j]), p.radius[i], p.radius[j]};
+                auto const k = contact::pairKinematics(g, p.velocity.col(i), p.velocity.col(j), p.angularVelocity.col(i),
+                                                       p.angularVelocity.col(j));
+                contact::PairForce const f = law(g, k, s, dt);
+                Eigen::Vector3d const fij = f.normal * g.normal + f.tangential;
+                Eigen::Vector3d const turn = g.normal.cross(f.tangential);
+                p.force.col(i) += fij;
+                p.force.col(j) -= fij;
+                p.torque.col(i) -= g.armI() * turn;
+                p.torque.col(j) -= g.armJ() * turn;
+            }
+        }
+    }
+};
+
+template <class Law>
+void compareWithOracle(bool withConstants, unsigned seed) {
+    ParticleArrays loopGrains, oracleGrains;
+    Box box;
+    makeScene(loopGrains, box, seed);
+    oracleGrains = loopGrains;
+    Law const law = paperLaw<Law>();
+    neighbour::VerletList list(law.reach(), 0.3e-3);
+    list.build(loopGrains, box);
+    std::vector<typename Law::PairConstants> constants(list.pairCount());
+    neighbour::fillPairConstants(law, list, loopGrains, constants, 0, loopGrains.size());
+    Oracle<Law> oracle{law, {}};
+    double const dt = 1e-6;  // long steps: springs grow past the cap, gaps open past the reach
+    std::size_t contacts = 0, sliding = 0, bridgedApart = 0;
+    for (int e = 0; e < 30; ++e) {
+        loopGrains.clearForces();
+        oracleGrains.clearForces();
+        neighbour::computePairForces(law, list, loopGrains, box, loopGrains.velocity, loopGrains.angularVelocity, dt,
+                                     nullptr, withConstants ? constants.data() : nullptr);
+        oracle.evaluate(oracleGrains, box, dt);
+        double const forceScale = oracleGrains.force.cwiseAbs().maxCoeff();
+        double const torqueScale = oracleGrains.torque.cwiseAbs().maxCoeff();
+        ASSERT_GT(forceScale, 0.0);
+        EXPECT_LE((loopGrains.force - oracleGrains.force).cwiseAbs().maxCoeff(), 1e-12 * forceScale) << "evaluation " << e;
+        EXPECT_LE((loopGrains.torque - oracleGrains.torque).cwiseAbs().maxCoeff(), 1e-12 * torqueScale) << "evaluation " << e;
+        // Every listed pair's history as the oracle's; every unlisted pair idle there.
+        std::size_t listedActive = 0;
+        for (Index i = 0; i + 1 < static_cast<Index>(list.offsets().size()); ++i) {
+            for (auto k = list.offsets()[static_cast<std::size_t>(i)]; k < list.offsets()[static_cast<std::size_t>(i) + 1]; ++k) {
+                Index const j = list.neighbours()[static_cast<std::size_t>(k)];
+                auto const& s = list.states()[static_cast<std::size_t>(k)];
+                auto const& o = oracle.states[{i, j}];
+                EXPECT_EQ(s.contact, o.contact) << i << " " << j;
+                EXPECT_EQ(s.bridge, o.bridge) << i << " " << j;
+                EXPECT_LE((s.tangentialSpring - o.tangentialSpring).norm(), 1e-12 * o.tangentialSpring.norm() + 1e-30);
+                listedActive += s.active() ? 1 : 0;
+                contacts += s.contact;
+                if (s.contact != 0) {
+                    // On the cap: |f_t| = mu f_n, i.e. the spring was reset; count those.
+                    Eigen::Vector3d const d = box.minimumImage(loopGrains.position.col(i) - loopGrains.position.col(j));
+                    double const h = loopGrains.radius[i] + loopGrains.radius[j] - d.norm();
+                    sliding += law.tangential.stiffness * s.tangentialSpring.norm() > 0.9 * law.tangential.friction * 1e6 * h ? 1 : 0;
+                }
+                if (s.bridge != 0 && s.contact == 0) ++bridgedApart;
+            }
+        }
+        std::size_t oracleActive = 0;
+        for (auto const& [key, s] : oracle.states) oracleActive += s.active() ? 1 : 0;
+        EXPECT_EQ(listedActive, oracleActive) << "an unlisted pair interacts in the oracle";
+        // Move the grains a little (the same in both), so that contacts change.
+        for (Index i = 0; i < loopGrains.size(); ++i) {
+            if (loopGrains.fixed[static_cast<std::size_t>(i)] != 0) continue;
+            loopGrains.position.col(i) += dt * loopGrains.velocity.col(i);
+            oracleGrains.position.col(i) = loopGrains.position.col(i);
+        }
+    }
+    // The cases were exercised: contacts, sliding ones, and (wet) bridges held apart.
+    EXPECT_GT(contacts, 100u);
+    EXPECT_GT(sliding, 10u);
+    if constexpr (Law::hasCohesion) {
+        EXPECT_GT(bridgedApart, 10u);
+    }
+}
+
+TEST(PairLoopOracle, DryBatchedLoopMatchesOnePairAtATime) { compareWithOracle<contact::DryContact>(false, 3); }
+TEST(PairLoopOracle, WetLoopMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(false, 4); }
+TEST(PairLoopOracle, WetLoopWithPairConstantsMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 5); }
+TEST(PairLoopOracle, CapillaryLoopMatchesOnePairAtATime) { compareWithOracle<contact::CapillaryContact>(true, 6); }
+
+}  // namespace
