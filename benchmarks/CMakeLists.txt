@@ -5,7 +5,7 @@ add_executable(sceneBenchmark SceneBenchmark.cpp)
 target_link_libraries(sceneBenchmark PRIVATE dem::solver dem::application)
 
 add_executable(microBenchmarks MicroBenchmarks.cpp)
-target_link_libraries(microBenchmarks PRIVATE dem::solver benchmark::benchmark)
+target_link_libraries(microBenchmarks PRIVATE dem::solver dem::application benchmark::benchmark)
 
 if(TARGET OpenMP::OpenMP_CXX)
   target_link_libraries(sceneBenchmark PRIVATE OpenMP::OpenMP_CXX)

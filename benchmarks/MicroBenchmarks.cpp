@@ -1,9 +1,10 @@
 // Micro-benchmarks (Google Benchmark) of the step's kernels on a developed chute of 4,000 mobile
-// grains (ChuteScene.hpp): the dry and the wet pair kernel, the neighbour rebuild, the
+// grains (ChuteScene.hpp), or on a case's state (DEM_BENCH_DRY_CASE, DEM_BENCH_WET_CASE): the dry and the wet pair kernel, the neighbour rebuild, the
 // integrator, and one whole step. Items per second are listed pairs (kernels, rebuild) or grains
 // (integrator, step). Not a test: run by hand, e.g.
 //   build/benchmarks/microBenchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only
 
+#include "CaseScene.hpp"
 #include "ChuteScene.hpp"
 
 #include "dem/contact/Laws.hpp"
@@ -12,14 +13,23 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+
 namespace {
 
 using namespace dem;
 
-/// A chute developed for 1000 steps under `Law`, with its pair history in scene.history.
+/// A chute developed for 1000 steps under `Law`, with its pair history in scene.history; or,
+/// where DEM_BENCH_DRY_CASE (DEM_BENCH_WET_CASE for a wet law) names a case, that case's latest
+/// state (etc/benchmark/makeFlowStates: the paper's full-size flow).
 template <class Law>
 solver::Scene const& developed() {
     static solver::Scene const scene = [] {
+        if (char const* dir = std::getenv(Law::hasCohesion ? "DEM_BENCH_WET_CASE" : "DEM_BENCH_DRY_CASE")) {
+            solver::Scene s = bench::caseScene(dir);
+            s.hasForces = false;
+            return s;
+        }
         bench::ChuteSpec spec;
         spec.mobile = 4000;
         spec.baseCells = 12;

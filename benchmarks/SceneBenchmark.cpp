@@ -16,11 +16,9 @@
 // (--lagged: the dashpots see v_{n+1/2} instead of the predicted v_{n+1}; --no-sort: grains are
 // not sorted in space at rebuilds)
 
+#include "CaseScene.hpp"
 #include "ChuteScene.hpp"
 
-#include "dem/app/CaseSettings.hpp"
-#include "dem/app/SceneIO.hpp"
-#include "dem/caseio/CaseDirectory.hpp"
 #include "dem/contact/Laws.hpp"
 #include "dem/core/SampleMeans.hpp"
 #include "dem/neighbour/PairLoop.hpp"
@@ -120,31 +118,12 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
 }
 
-/// The latest time folder of a case as the benchmark's scene: the case's domain and inclination,
-/// the benchmark's density, its pair history from contacts.vtp.
-solver::Scene caseScene(std::string const& dir) {
-    std::ostringstream log;
-    caseio::CaseDirectory const run(dir);
-    Box const box = app::readDomain(run, log);
-    auto const gravity = app::readGravity(run, log);
-    auto const latest = run.latestTime();
-    if (!latest) throw std::runtime_error(dir + ": no time folder");
-    solver::Scene scene = app::readScene(*latest, box, log);
-    scene.particles.setDensity(bench::rho);
-    scene.gravity = boundary::Gravity::inclined(gravity.magnitude, gravity.inclination);
-    scene.step = 0;
-    scene.originStep = 0;
-    std::cout << "scene from " << dir << "/" << latest->name << ": " << scene.particles.size() << " grains, "
-              << scene.history.size() << " pairs of history, inclination " << gravity.inclination << " degrees\n";
-    return scene;
-}
-
 template <class Law>
 void benchmark(char const* name, Options const& o, std::string const& caseDir) {
     Law const law = bench::paperLaw<Law>();
     bench::ChuteSpec spec;
     spec.mobile = o.mobile;
-    solver::Scene scene = caseDir.empty() ? bench::chuteScene(spec) : caseScene(caseDir);
+    solver::Scene scene = caseDir.empty() ? bench::chuteScene(spec) : bench::caseScene(caseDir);
     Index const develop = caseDir.empty() || o.developGiven ? o.develop : 0;
     solver::RunControl control;
     control.deltaT = bench::dt;
