@@ -137,7 +137,7 @@ public:
     /// so a caller that holds indices across a run must map them by id. The order is a function of
     /// the positions and ids only, and a restart rebuilds at the same steps, so restarts stay exact.
     void sortGrainsInSpace(bool on) { spatialSort_ = on; }
-    /// Threads of the pair loop from the next rebuild on: n > 0 exactly n, 0 automatic
+    /// Threads of the pair loop and the integration from the next rebuild on: n > 0 exactly n, 0 automatic
     /// (OMP_NUM_THREADS above 8,192 listed pairs, else one).
     void setThreads(int n) { list_.setThreads(n); }
 
