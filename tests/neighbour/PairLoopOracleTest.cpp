@@ -2,7 +2,7 @@
 // the per-pair constants) against a brute-force oracle: every pair of grains evaluated with the
 // law's one-pair operator(), PairGeometry and pairKinematics, its history kept by grain pair.
 // Over several evaluations (springs grow, slide on the Coulomb cap, bridges form and break) the
-// forces, torques and pair states agree to round-off.
+// forces, torques and pair states agree to round-off, on one thread and on three row blocks.
 
 #include "dem/contact/Laws.hpp"
 #include "dem/neighbour/PairLoop.hpp"
@@ -84,14 +84,16 @@ struct Oracle {
 };
 
 template <class Law>
-void compareWithOracle(bool withConstants, unsigned seed) {
+void compareWithOracle(bool withConstants, unsigned seed, int threads = 1) {
     ParticleArrays loopGrains, oracleGrains;
     Box box;
     makeScene(loopGrains, box, seed);
     oracleGrains = loopGrains;
     Law const law = paperLaw<Law>();
     neighbour::VerletList list(law.reach(), 0.3e-3);
+    list.setThreads(threads);  // row blocks, each thread's forces on later rows through its spill
     list.build(loopGrains, box);
+    ASSERT_EQ(list.threadCount(), threads);
     std::vector<typename Law::PairConstants> constants(list.pairCount());
     neighbour::fillPairConstants(law, list, loopGrains, constants, 0, loopGrains.size());
     Oracle<Law> oracle{law, {}};
@@ -151,5 +153,7 @@ TEST(PairLoopOracle, DryBatchedLoopMatchesOnePairAtATime) { compareWithOracle<co
 TEST(PairLoopOracle, WetLoopMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(false, 4); }
 TEST(PairLoopOracle, WetLoopWithPairConstantsMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 5); }
 TEST(PairLoopOracle, CapillaryLoopMatchesOnePairAtATime) { compareWithOracle<contact::CapillaryContact>(true, 6); }
+TEST(PairLoopOracle, DryBatchedLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::DryContact>(false, 7, 3); }
+TEST(PairLoopOracle, WetLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 8, 3); }
 
 }  // namespace
