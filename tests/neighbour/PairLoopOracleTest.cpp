@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 #include <utility>
@@ -110,7 +111,11 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1) {
         ASSERT_GT(forceScale, 0.0);
         EXPECT_LE((loopGrains.force - oracleGrains.force).cwiseAbs().maxCoeff(), 1e-12 * forceScale) << "evaluation " << e;
         EXPECT_LE((loopGrains.torque - oracleGrains.torque).cwiseAbs().maxCoeff(), 1e-12 * torqueScale) << "evaluation " << e;
-        // Every listed pair's history as the oracle's; every unlisted pair idle there.
+        // Every listed pair's history as the oracle's; every unlisted pair idle there. Springs
+        // to 1e-12 of the longest (a spring that has just formed is ~1e-20 m; fused multiply-adds,
+        // -DDEM_NATIVE=ON, round it differently in the oracle's Eigen arithmetic).
+        double springScale = 0.0;
+        for (auto const& [key, o] : oracle.states) springScale = std::max(springScale, o.tangentialSpring.norm());
         std::size_t listedActive = 0;
         for (Index i = 0; i + 1 < static_cast<Index>(list.offsets().size()); ++i) {
             for (auto k = list.offsets()[static_cast<std::size_t>(i)]; k < list.offsets()[static_cast<std::size_t>(i) + 1]; ++k) {
@@ -119,7 +124,7 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1) {
                 auto const& o = oracle.states[{i, j}];
                 EXPECT_EQ(s.contact, o.contact) << i << " " << j;
                 EXPECT_EQ(s.bridge, o.bridge) << i << " " << j;
-                EXPECT_LE((s.tangentialSpring - o.tangentialSpring).norm(), 1e-12 * o.tangentialSpring.norm() + 1e-30);
+                EXPECT_LE((s.tangentialSpring - o.tangentialSpring).norm(), 1e-12 * springScale);
                 listedActive += s.active() ? 1 : 0;
                 contacts += s.contact;
                 if (s.contact != 0) {

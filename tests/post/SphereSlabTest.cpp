@@ -45,7 +45,9 @@ TEST(SphereSlab, ASlabInsideTheSphereIsTheWholeLessTwoCaps) {
 TEST(SphereSlab, SlabsThatMissTheSphereHoldNothingAndSlabsAddUp) {
     double const r = 0.4e-3, zc = 1e-3;
     EXPECT_EQ(sphereVolumeInSlab(zc, r, 2e-3, 3e-3), 0.0);
-    EXPECT_EQ(sphereVolumeInSlab(zc, r, -1e-3, zc - r), 0.0);  // touching from below
+    // Touching from below: nothing, to round-off (exactly 0 without fused multiply-adds; 1e-17
+    // of the sphere with them, -DDEM_NATIVE=ON).
+    EXPECT_NEAR(sphereVolumeInSlab(zc, r, -1e-3, zc - r), 0.0, 1e-15 * sphere(r));
     EXPECT_NEAR(sphereVolumeInSlab(zc, r, -1.0, 1.0), sphere(r), 1e-15 * sphere(r));
     // Ten adjacent slabs across the sphere hold all of it, each grain counted once.
     double total = 0.0;
