@@ -8,6 +8,7 @@ set title "Wet flow at 25 degrees: full width against the reduced box"
 set xlabel "time t [s]"
 set ylabel "KE* = <E_kin> / (<m> g <d> / 2)"
 set logscale y
+set format y "10^{%L}"
 set yrange [1e-6:1]
 set grid
 set key top right box opaque
