@@ -52,15 +52,15 @@ struct ContactLaw {
     using PairConstants = typename Cohesion::Constants;
     PairConstants pairConstants(double radiusI, double radiusJ) const { return cohesion.constants(radiusI, radiusJ); }
 
-    /// The forces of a batch of interacting pairs, updating their history in the batch (spring,
-    /// contact, bridge): for each pair what operator() gives, bit for bit. The contact part runs
-    /// as one loop without branches (vectorised); the bridge part, where the law has one, as a
-    /// second loop. `constants`, where given, is indexed by the pairs' list entries (b.slot).
-    void evaluate(PairBatch& b, double dt, [[maybe_unused]] PairConstants const* constants) const {
-        int const n = b.size;
-        // The batch's arrays are padded to whole lanes with pairs that are apart (PairBatch::pad).
+    /// The forces of a batch of pairs in contact (the batched pair loop of a dry law), updating
+    /// their springs and contact flags in the batch: for each pair what operator() gives. One
+    /// loop without branches, lanes::width pairs at a time, over the batch padded to whole lanes
+    /// (PairBatch::padded). The wet laws are evaluated one pair at a time (PairLoop.hpp: batched,
+    /// their bridges held apart made them slower).
+    void evaluate(PairBatch& b, double dt) const {
+        static_assert(!hasCohesion, "a law with liquid bridges is evaluated one pair at a time");
         using lanes::Real;
-        for (int m = 0; m < n; m += lanes::width) {
+        for (int m = 0; m < b.size; m += lanes::width) {
             Real const gap = lanes::load(b.gap + m);
             auto const touching = gap < 0.0;
             Real const zero{};
@@ -68,7 +68,7 @@ struct ContactLaw {
             Real sx = lanes::load(b.sx + m), sy = lanes::load(b.sy + m), sz = lanes::load(b.sz + m), fx, fy, fz;
             tangential.apply(lanes::load(b.nx + m), lanes::load(b.ny + m), lanes::load(b.nz + m), lanes::load(b.vx + m),
                              lanes::load(b.vy + m), lanes::load(b.vz + m), contactForce, dt, sx, sy, sz, fx, fy, fz);
-            // Apart (a bridged pair): no contact force, and the spring is gone (physics.md 3).
+            // A pair at g = 0 exactly gets no force and loses its spring (physics.md 3).
             lanes::store(b.sx + m, lanes::select(touching, sx, zero));
             lanes::store(b.sy + m, lanes::select(touching, sy, zero));
             lanes::store(b.sz + m, lanes::select(touching, sz, zero));
@@ -77,38 +77,7 @@ struct ContactLaw {
             lanes::store(b.fz + m, lanes::select(touching, fz, zero));
             lanes::store(b.normalForce + m, contactForce);
         }
-        for (int m = 0; m < n; ++m) b.contact[m] = b.gap[m] < 0.0 ? 1 : 0;
-        if constexpr (hasCohesion) {
-            // The bridges (forming on contact, breaking beyond d_rupt) and their constants, pair
-            // by pair; then the capillary and viscous forces, lanes at a time.
-            double const reach = cohesion.reach();
-            alignas(64) double bridged[PairBatch::capacity], pull[PairBatch::capacity], inverseDecay[PairBatch::capacity];
-            int m = 0;
-            for (; m < n; ++m) {
-                double const g = b.gap[m];
-                if (g <= 0.0) b.bridge[m] = 1;
-                else if (g > reach) b.bridge[m] = 0;
-                bridged[m] = b.bridge[m];
-                PairConstants const c =
-                    constants != nullptr ? constants[b.slot[m]] : pairConstants(b.radiusI[m], b.radiusJ[m]);
-                pull[m] = c.pull;
-                inverseDecay[m] = c.inverseDecay;
-            }
-            for (; m % lanes::width != 0; ++m) bridged[m] = pull[m] = inverseDecay[m] = 0.0;
-            for (m = 0; m < n; m += lanes::width) {
-                Real const g = lanes::load(b.gap + m);
-                auto const on = lanes::load(bridged + m) > 0.5;
-                Real const zero{};
-                Real force = lanes::load(b.normalForce + m);
-                force += lanes::select(on, cohesion.force(g, lanes::load(pull + m), lanes::load(inverseDecay + m)), zero);
-                if constexpr (hasViscous) {
-                    force += lanes::select(on, viscous(g, lanes::load(b.separationRate + m), lanes::load(b.radiusI + m),
-                                                       lanes::load(b.radiusJ + m)),
-                                           zero);
-                }
-                lanes::store(b.normalForce + m, force);
-            }
-        }
+        for (int m = 0; m < b.size; ++m) b.contact[m] = b.gap[m] < 0.0 ? 1 : 0;
     }
 
     /// The force on i for one pair, updating the pair's state (spring, bridge) for time step dt.

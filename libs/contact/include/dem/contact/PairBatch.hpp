@@ -32,7 +32,6 @@ struct PairBatch {
     // The pair's history, read by the loop and updated by the law.
     double sx[capacity], sy[capacity], sz[capacity];  ///< tangential spring [m]
     std::uint8_t contact[capacity];
-    std::uint8_t bridge[capacity];
     // Set by the law.
     double normalForce[capacity];                     ///< F_n [N]
     double fx[capacity], fy[capacity], fz[capacity];  ///< f_t [N]
@@ -50,7 +49,7 @@ struct PairBatch {
             radiusI[m] = radiusJ[m] = 0.25;
             sx[m] = sy[m] = sz[m] = 0.0;
             slot[m] = row[m] = partner[m] = -1;
-            contact[m] = bridge[m] = 0;
+            contact[m] = 0;
         }
         return end;
     }

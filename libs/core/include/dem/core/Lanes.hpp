@@ -36,12 +36,6 @@ inline Real sqrt(Real a) {
     for (int l = 0; l < width; ++l) r[l] = std::sqrt(a[l]);
     return r;
 }
-/// exp lane by lane; exp(0) = 1 exactly without the call (a bridge's contact lanes).
-inline Real exp(Real a) {
-    Real r;
-    for (int l = 0; l < width; ++l) r[l] = a[l] == 0.0 ? 1.0 : std::exp(a[l]);
-    return r;
-}
 inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
 inline Real max(Real a, Real b) { return a > b ? a : b; }
 

@@ -103,7 +103,7 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
 /// nearly every contact slides). The forces are then added in list order, row by row, so each
 /// grain receives the same sums in the same order as in one plain pass over the list.
 template <class Law>
-PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
+PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
     constexpr int capacity = contact::PairBatch::capacity;
     PairLoopStatistics stats;
@@ -169,7 +169,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             store(b.vy + m, ry - rn * ny);
             store(b.vz + m, rz - rn * nz);
         }
-        law.evaluate(b, dt, constants);
+        law.evaluate(b, dt);
         // The sums, in list order.
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
@@ -202,7 +202,6 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             auto& state = states[k];
             state.tangentialSpring = Eigen::Vector3d(b.sx[m], b.sy[m], b.sz[m]);
             state.contact = b.contact[m];
-            if constexpr (Law::hasCohesion) state.bridge = b.bridge[m];
             double const gap = b.gap[m];
             if (gap < 0.0) stats.addOverlap(-gap, std::min(b.radiusI[m], b.radiusJ[m]), i, j);
             if (record != nullptr) {
@@ -250,7 +249,6 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             b.sy[m] = state.tangentialSpring.y();
             b.sz[m] = state.tangentialSpring.z();
             b.contact[m] = state.contact;
-            b.bridge[m] = state.bridge;
             if (b.size == capacity) evaluate();
         }
     }
@@ -333,7 +331,7 @@ PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::
 template <class Law>
 PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::PairConstants const* constants) {
     if constexpr (Law::hasCohesion) return pairRowsOnePass(law, rows, constants);
-    else return pairRowsBatched(law, rows, constants);
+    else return pairRowsBatched(law, rows);
 }
 
 }  // namespace detail
