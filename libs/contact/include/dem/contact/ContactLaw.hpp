@@ -60,7 +60,8 @@ struct ContactLaw {
     void evaluate(PairBatch& b, double dt) const {
         static_assert(!hasCohesion, "a law with liquid bridges is evaluated one pair at a time");
         using lanes::Real;
-        for (int m = 0; m < b.size; m += lanes::width) {
+        int const n = b.size;  // read once: the stores below may alias it, as far as the compiler knows
+        for (int m = 0; m < n; m += lanes::width) {
             Real const gap = lanes::load(b.gap + m);
             auto const touching = gap < 0.0;
             Real const zero{};
@@ -77,7 +78,7 @@ struct ContactLaw {
             lanes::store(b.fz + m, lanes::select(touching, fz, zero));
             lanes::store(b.normalForce + m, contactForce);
         }
-        for (int m = 0; m < b.size; ++m) b.contact[m] = b.gap[m] < 0.0 ? 1 : 0;
+        for (int m = 0; m < n; ++m) b.contact[m] = b.gap[m] < 0.0 ? 1 : 0;
     }
 
     /// The force on i for one pair, updating the pair's state (spring, bridge) for time step dt.
