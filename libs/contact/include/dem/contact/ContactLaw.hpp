@@ -55,7 +55,7 @@ struct ContactLaw {
     /// The forces of a batch of pairs in contact (the batched pair loop of a dry law), updating
     /// their springs and contact flags in the batch: for each pair what operator() gives. One
     /// loop without branches, lanes::width pairs at a time, over the batch padded to whole lanes
-    /// (PairBatch::padded). The wet laws are evaluated one pair at a time (PairLoop.hpp: batched,
+    /// (PairBatch::pad). The wet laws are evaluated one pair at a time (PairLoop.hpp: batched,
     /// their bridges held apart made them slower).
     void evaluate(PairBatch& b, double dt) const {
         static_assert(!hasCohesion, "a law with liquid bridges is evaluated one pair at a time");

@@ -1,9 +1,9 @@
 #pragma once
 /// \file PairBatch.hpp
 /// Up to `capacity` interacting pairs side by side, one array per quantity (structure of
-/// arrays), for the batched pair loop: the loop gathers the pairs' geometry, kinematics and
-/// history into it, the law evaluates them all in loops without branches that the compiler
-/// runs lanes::width pairs at a time (ContactLaw::evaluate), and the loop adds the forces in list order. A pair's
+/// arrays), for the batched pair loop of the dry law: the loop gathers the pairs' geometry,
+/// kinematics and history into it, the law evaluates them lanes::width pairs at a time without
+/// branches (ContactLaw::evaluate), and the loop adds the forces in list order. A pair's
 /// arithmetic is that of ContactLaw::operator() for one pair.
 
 #include "dem/core/Lanes.hpp"
@@ -38,7 +38,7 @@ struct PairBatch {
 
     /// Entries size .. the next whole number of lanes: pairs well apart, at rest and without
     /// history, so that the lanes past the end compute finite numbers that nothing reads.
-    int padded() {
+    void pad() {
         int const end = (size + lanes::width - 1) / lanes::width * lanes::width;
         for (int m = size; m < end; ++m) {
             dx[m] = 1.0;
@@ -51,7 +51,6 @@ struct PairBatch {
             slot[m] = row[m] = partner[m] = -1;
             contact[m] = 0;
         }
-        return end;
     }
 };
 

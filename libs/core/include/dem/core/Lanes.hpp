@@ -40,7 +40,6 @@ inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
 inline Real max(Real a, Real b) { return a > b ? a : b; }
 
 inline double sqrt(double a) { return std::sqrt(a); }
-inline double exp(double a) { return std::exp(a); }
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline double max(double a, double b) { return a > b ? a : b; }
 

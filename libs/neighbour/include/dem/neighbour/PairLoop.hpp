@@ -135,7 +135,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
 
     auto evaluate = [&] {
         int const n = b.size;
-        b.padded();
+        b.pad();
         // Geometry and kinematics (physics.md 3), lanes::width pairs at a time: n, g, the lever
         // arms R - h/2, dg/dt = (v_i - v_j).n and v_t = v_rel - (v_rel.n) n with
         // v_rel = (v_i - v_j) - (a_i w_i + a_j w_j) x n.

@@ -1,8 +1,6 @@
 #pragma once
 /// \file RichefeuCapillary.hpp
 
-#include "dem/core/Lanes.hpp"
-
 #include <algorithm>
 #include <cmath>
 
@@ -46,12 +44,9 @@ struct RichefeuCapillary {
         return {kappa * std::sqrt(radiusI * radiusJ), 1.0 / decayLength(radiusI, radiusJ)};
     }
     /// The capillary force (<= 0, attractive) at gap g on a bridged pair (eq. 3).
-    double operator()(double gap, Constants const& c) const { return force(gap, c.pull, c.inverseDecay); }
-    /// The same on one pair (double) or on lanes of pairs (lanes::Real): for g <= 0 the
-    /// exponent is exactly 0 and the force exactly -kappa R, with no branch.
-    template <class T>
-    T force(T gap, T pull, T inverseDecay) const {
-        return -pull * lanes::exp(-lanes::max(gap, T{} + 0.0) * inverseDecay);
+    double operator()(double gap, Constants const& c) const {
+        if (gap <= 0.0) return -c.pull;  // in contact: no exponential to evaluate
+        return -c.pull * std::exp(-gap * c.inverseDecay);
     }
     double operator()(double gap, double radiusI, double radiusJ) const { return (*this)(gap, constants(radiusI, radiusJ)); }
 };
