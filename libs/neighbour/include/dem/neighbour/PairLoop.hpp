@@ -93,10 +93,12 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
     return true;
 }
 
-/// Batched (the dry law): the listed pairs are tested in list order (no square root: apart, with no bridge
-/// that could hold them, is d^2 > (R_i + R_j (+ d_rupt if bridged))^2; those that no longer
-/// interact are released), and the interacting ones are gathered into a contact::PairBatch with
-/// their positions, velocities and history. A full batch is evaluated in loops over its pairs:
+/// Batched (the dry law): the listed pairs are tested in list order (no square root: apart is
+/// d^2 > (R_i + R_j)^2; those that no longer touch are released), and the touching ones are
+/// gathered into a contact::PairBatch without a branch on the test (each pair is written at the
+/// batch's end, which only a touching pair advances: 1.04x, paired median of 15 alternated runs
+/// on the full-size dry flow). The rest of a pair (radii, velocities, history) is gathered when
+/// the batch is evaluated. A full batch is evaluated in loops over its pairs:
 /// geometry and kinematics, then the law (ContactLaw::evaluate), both without branches, so the
 /// compiler vectorises them and the processor overlaps many pairs' square roots and divisions
 /// (one pair at a time, each pair's long chain of dependent operations was the cost: in a flow
@@ -116,7 +118,6 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
     double const* const w = angularVelocity.data();
     double* const force = p.force.data();
     double* const torque = p.torque.data();
-    double const reach = law.reach();
 
     contact::PairBatch b;
 
@@ -135,6 +136,26 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
 
     auto evaluate = [&] {
         int const n = b.size;
+        // The rest of each interacting pair: radii, v_i - v_j, w_i, w_j and its history.
+        for (int m = 0; m < n; ++m) {
+            Index const i = b.row[m], j = b.partner[m];
+            auto const& state = states[b.slot[m]];
+            b.radiusI[m] = radius[i];
+            b.radiusJ[m] = radius[j];
+            b.dvx[m] = v[3 * i] - v[3 * j];
+            b.dvy[m] = v[3 * i + 1] - v[3 * j + 1];
+            b.dvz[m] = v[3 * i + 2] - v[3 * j + 2];
+            b.wix[m] = w[3 * i];
+            b.wiy[m] = w[3 * i + 1];
+            b.wiz[m] = w[3 * i + 2];
+            b.wjx[m] = w[3 * j];
+            b.wjy[m] = w[3 * j + 1];
+            b.wjz[m] = w[3 * j + 2];
+            b.sx[m] = state.tangentialSpring.x();
+            b.sy[m] = state.tangentialSpring.y();
+            b.sz[m] = state.tangentialSpring.z();
+            b.contact[m] = state.contact;
+        }
         b.pad();
         // Geometry and kinematics (physics.md 3), lanes::width pairs at a time: n, g, the lever
         // arms R - h/2, dg/dt = (v_i - v_j).n and v_t = v_rel - (v_rel.n) n with
@@ -214,41 +235,27 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
 
     for (Index i = rowBegin; i < rowEnd; ++i) {
         auto const begin = offsets[i], end = offsets[i + 1];
-        if (begin == end) continue;
         double const xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
         double const ri = radius[i];
-        double const vix = v[3 * i], viy = v[3 * i + 1], viz = v[3 * i + 2];
-        double const wxi = w[3 * i], wyi = w[3 * i + 1], wzi = w[3 * i + 2];
         for (auto k = begin; k < end; ++k) {
+            // Every listed pair is written at the batch's end; only an interacting one advances
+            // it. Which pairs touch is as good as random, so a branch on it would be mispredicted
+            // about once per contact.
             Index const j = partners[k];
-            auto& state = states[k];
-            double const rj = radius[j];
             Separation const d = separation(x, j, xi, yi, zi, image);
-            if (!interacting<Law>(state, d.squared, ri + rj, reach)) continue;
-            double const ex = d.x, ey = d.y, ez = d.z, d2 = d.squared;
-            int const m = b.size++;
+            double const touching = ri + radius[j];
+            bool const touches = d.squared <= touching * touching;
+            int const m = b.size;
             b.slot[m] = static_cast<std::int32_t>(k);
             b.row[m] = static_cast<std::int32_t>(i);
             b.partner[m] = static_cast<std::int32_t>(j);
-            b.radiusI[m] = ri;
-            b.radiusJ[m] = rj;
-            b.dx[m] = ex;
-            b.dy[m] = ey;
-            b.dz[m] = ez;
-            b.distance2[m] = d2;
-            b.dvx[m] = vix - v[3 * j];
-            b.dvy[m] = viy - v[3 * j + 1];
-            b.dvz[m] = viz - v[3 * j + 2];
-            b.wix[m] = wxi;
-            b.wiy[m] = wyi;
-            b.wiz[m] = wzi;
-            b.wjx[m] = w[3 * j];
-            b.wjy[m] = w[3 * j + 1];
-            b.wjz[m] = w[3 * j + 2];
-            b.sx[m] = state.tangentialSpring.x();
-            b.sy[m] = state.tangentialSpring.y();
-            b.sz[m] = state.tangentialSpring.z();
-            b.contact[m] = state.contact;
+            b.dx[m] = d.x;
+            b.dy[m] = d.y;
+            b.dz[m] = d.z;
+            b.distance2[m] = d.squared;
+            b.size = m + static_cast<int>(touches);
+            // Apart with a spring left from the last contact: released (rare, so predicted).
+            if ((!touches) & states[k].active()) Law::release(states[k]);
             if (b.size == capacity) evaluate();
         }
     }
