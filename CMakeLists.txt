@@ -13,14 +13,23 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEM_BUILD_BENCHMARKS "Build the benchmarks (benchmarks/, not run by ctest)" ON)
-option(DEM_NATIVE "Tune for the build machine (-march=native)" OFF)
+# On by default: the pair kernels' lanes take the build machine's vector width (8 doubles with
+# AVX-512, 2 with the x86-64 baseline's SSE2; 1.21x on the dry flow here). OFF builds binaries that
+# run on any x86-64 and give the same bits on each of them.
+option(DEM_NATIVE "Tune for the build machine (-march=native)" ON)
 option(DEM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; etc/robustness/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # sqrt without the errno branch (no code here reads errno): one compare and jump less per square root.
 add_compile_options(-fno-math-errno)
 if(DEM_NATIVE)
-  add_compile_options(-march=native)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native DEM_HAVE_MARCH_NATIVE)
+  if(DEM_HAVE_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  else()
+    message(STATUS "DEM_NATIVE: the compiler does not take -march=native; building for its default target")
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
