@@ -2,3 +2,8 @@
 add_test(NAME etc:RunAndCleanFunctions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/RunAndCleanFunctionsTest.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(etc:RunAndCleanFunctions PROPERTIES LABELS etc)
+
+# etc/diagnostics/bridgeVariants on a small sample (issue 8).
+add_test(NAME etc:BridgeVariants
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/BridgeVariantsTest.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(etc:BridgeVariants PROPERTIES LABELS etc TIMEOUT 600)
