@@ -3,15 +3,7 @@
 # before anything is written, each variant's keywords reach its capillaryProperties and its
 # solver, the runs reach the end time, the summary has one row per variant, an existing OUT is
 # never overwritten, and -r reports the runs again.
-set -u
-project="$1"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check "what" command...
-    local what="$1"; shift
-    if "$@"; then echo "ok   - $what"; else echo "FAIL - $what"; failures=$((failures + 1)); fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/checkFunctions.sh" "$1"  # project, work, check, failures
 . "$project/etc/RunFunctions"
 tool="$project/etc/diagnostics/bridgeVariants"
 

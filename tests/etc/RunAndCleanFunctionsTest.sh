@@ -2,15 +2,7 @@
 # etc/RunFunctions and etc/CleanFunctions behave as in OpenFOAM (issue 2, item 6):
 # runApplication writes log.<app>, refuses a second run unless asked, returns the exit status;
 # cleanCase removes every time folder but 0, the logs, postProcessing/ and the .pvd files.
-set -u
-project="$1"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check "what" command...
-    local what="$1"; shift
-    if "$@"; then echo "ok   - $what"; else echo "FAIL - $what"; failures=$((failures + 1)); fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/checkFunctions.sh" "$1"  # project, work, check, failures
 
 mkdir -p "$work/bin" "$work/case"
 cat > "$work/bin/fakeApp" <<'APP'
