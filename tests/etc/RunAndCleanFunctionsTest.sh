@@ -61,5 +61,22 @@ check "cleanCase removes the .pvd files" bash -c 'test ! -e particles.pvd && tes
 check "cleanCase removes leftovers of interrupted writes" test ! -e .0.02.tmp.123
 check "cleanCase keeps constant/, system/ and other folders" bash -c 'test -f constant/gravity && test -f system/controlDict && test -d notATime'
 
+# copySample: a flow case from a settled sample, its own gravity written only when an angle is given.
+mkdir -p "$work/sample/0" "$work/sample/system" "$work/sample/constant" "$work/tilted/system" "$work/tilted/constant"
+echo grains > "$work/sample/0/particles.vtp"
+echo control > "$work/sample/system/controlDict"
+for f in granularProperties capillaryProperties domain gravity; do echo "sample $f" > "$work/sample/constant/$f"; done
+echo stale > "$work/tilted/system/stale"
+echo "own gravity" > "$work/tilted/constant/gravity"
+copySample "$work/sample" "$work/tilted"
+check "copySample copies 0/ and system/" bash -c "cmp -s '$work/sample/0/particles.vtp' '$work/tilted/0/particles.vtp' && cmp -s '$work/sample/system/controlDict' '$work/tilted/system/controlDict'"
+check "copySample replaces the case's system/" test ! -e "$work/tilted/system/stale"
+check "copySample copies the material and the domain" bash -c "for f in granularProperties capillaryProperties domain; do cmp -s '$work/sample/constant/'\$f '$work/tilted/constant/'\$f || exit 1; done"
+check "copySample without an angle keeps the case's gravity" grep -qx "own gravity" "$work/tilted/constant/gravity"
+copySample "$work/sample" "$work/new" 27
+check "copySample ANGLE writes gravity at ANGLE" test "$(foamDictionaryValue "$work/new/constant/gravity" inclination)" = 27
+copySample "$work/nowhere" "$work/x" 2>/dev/null
+check "copySample fails on a sample without 0/" test $? -ne 0
+
 echo "$failures failure(s)"
 exit $((failures > 0))

@@ -136,7 +136,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
 
     auto evaluate = [&] {
         int const n = b.size;
-        // The rest of each interacting pair: radii, v_i - v_j, w_i, w_j and its history.
+        // The rest of each touching pair: radii, v_i - v_j, w_i, w_j and its history.
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
             auto const& state = states[b.slot[m]];
@@ -238,7 +238,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
         double const xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
         double const ri = radius[i];
         for (auto k = begin; k < end; ++k) {
-            // Every listed pair is written at the batch's end; only an interacting one advances
+            // Every listed pair is written at the batch's end; only a touching one advances
             // it. Which pairs touch is as good as random, so a branch on it would be mispredicted
             // about once per contact.
             Index const j = partners[k];
