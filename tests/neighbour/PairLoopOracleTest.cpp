@@ -1,5 +1,6 @@
-// The pair loop (batched for the dry law, one pair at a time for the wet laws, with and without
-// the per-pair constants) against a brute-force oracle: every pair of grains evaluated with the
+// The pair loop (batched for the dry law; for the wet laws batched with 8 lanes, else one pair at
+// a time; both wet loops are also run directly, whatever the build; with and without the per-pair
+// constants) against a brute-force oracle: every pair of grains evaluated with the
 // law's one-pair operator(), PairGeometry and pairKinematics, its history kept by grain pair.
 // Over several evaluations (springs grow, slide on the Coulomb cap, bridges form and break) the
 // forces, torques and pair states agree to round-off, on one thread and on three row blocks.
@@ -84,8 +85,11 @@ struct Oracle {
     }
 };
 
+/// Which loop evaluates: the build's (computePairForces) or, on one thread, one of the two directly.
+enum class Loop { chosen, batched, onePass };
+
 template <class Law>
-void compareWithOracle(bool withConstants, unsigned seed, int threads = 1) {
+void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop loop = Loop::chosen) {
     ParticleArrays loopGrains, oracleGrains;
     Box box;
     makeScene(loopGrains, box, seed);
@@ -103,8 +107,18 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1) {
     for (int e = 0; e < 30; ++e) {
         loopGrains.clearForces();
         oracleGrains.clearForces();
-        neighbour::computePairForces(law, list, loopGrains, box, loopGrains.velocity, loopGrains.angularVelocity, dt,
-                                     nullptr, withConstants ? constants.data() : nullptr);
+        auto const* const c = withConstants ? constants.data() : nullptr;
+        if (loop == Loop::chosen) {
+            neighbour::computePairForces(law, list, loopGrains, box, loopGrains.velocity, loopGrains.angularVelocity, dt,
+                                         nullptr, c);
+        } else {
+            neighbour::detail::NearestImage const image(box);
+            Index const n = loopGrains.size();
+            neighbour::detail::Rows const rows{list, loopGrains, image, loopGrains.velocity, loopGrains.angularVelocity, dt,
+                                               nullptr, 0, n, n, nullptr, nullptr};
+            if (loop == Loop::batched) neighbour::detail::pairRowsBatched(law, rows, c);
+            else neighbour::detail::pairRowsOnePass(law, rows, c);
+        }
         oracle.evaluate(oracleGrains, box, dt);
         double const forceScale = oracleGrains.force.cwiseAbs().maxCoeff();
         double const torqueScale = oracleGrains.torque.cwiseAbs().maxCoeff();
@@ -158,6 +172,12 @@ TEST(PairLoopOracle, DryBatchedLoopMatchesOnePairAtATime) { compareWithOracle<co
 TEST(PairLoopOracle, WetLoopMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(false, 4); }
 TEST(PairLoopOracle, WetLoopWithPairConstantsMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 5); }
 TEST(PairLoopOracle, CapillaryLoopMatchesOnePairAtATime) { compareWithOracle<contact::CapillaryContact>(true, 6); }
+TEST(PairLoopOracle, WetLoopBatchedMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 9, 1, Loop::batched); }
+TEST(PairLoopOracle, WetLoopBatchedWithoutConstantsMatchesOnePairAtATime) {
+    compareWithOracle<contact::WetContact>(false, 10, 1, Loop::batched);
+}
+TEST(PairLoopOracle, CapillaryLoopBatchedMatchesOnePairAtATime) { compareWithOracle<contact::CapillaryContact>(true, 11, 1, Loop::batched); }
+TEST(PairLoopOracle, WetLoopOnePairAtATimeMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 12, 1, Loop::onePass); }
 TEST(PairLoopOracle, DryBatchedLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::DryContact>(false, 7, 3); }
 TEST(PairLoopOracle, WetLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 8, 3); }
 

@@ -52,20 +52,20 @@ struct ContactLaw {
     using PairConstants = typename Cohesion::Constants;
     PairConstants pairConstants(double radiusI, double radiusJ) const { return cohesion.constants(radiusI, radiusJ); }
 
-    /// The forces of a batch of pairs in contact (the batched pair loop of a dry law), updating
-    /// their springs and contact flags in the batch: for each pair what operator() gives. One
-    /// loop without branches, lanes::width pairs at a time, over the batch padded to whole lanes
-    /// (PairBatch::pad). The wet laws are evaluated one pair at a time (PairLoop.hpp: batched,
-    /// their bridges held apart made them slower).
+    /// The forces of a batch of interacting pairs (the batched pair loop), updating their
+    /// springs, contact flags and (wet) bridge flags in the batch: for each pair what operator()
+    /// gives. One loop without branches, lanes::width pairs at a time, over the batch padded to
+    /// whole lanes (PairBatch::pad). A wet law's bridged pairs that are apart do the contact part's
+    /// work too, masked away: with 8 lanes (AVX-512) that is cheaper than a pair at a time.
     void evaluate(PairBatch& b, double dt) const {
-        static_assert(!hasCohesion, "a law with liquid bridges is evaluated one pair at a time");
         using lanes::Real;
         int const n = b.size;  // read once: the stores below may alias it, as far as the compiler knows
         for (int m = 0; m < n; m += lanes::width) {
             Real const gap = lanes::load(b.gap + m);
+            Real const rate = lanes::load(b.separationRate + m);
             auto const touching = gap < 0.0;
             Real const zero{};
-            Real const contactForce = lanes::select(touching, normal(-gap, lanes::load(b.separationRate + m)), zero);
+            Real const contactForce = lanes::select(touching, normal(-gap, rate), zero);
             Real sx = lanes::load(b.sx + m), sy = lanes::load(b.sy + m), sz = lanes::load(b.sz + m), fx, fy, fz;
             tangential.apply(lanes::load(b.nx + m), lanes::load(b.ny + m), lanes::load(b.nz + m), lanes::load(b.vx + m),
                              lanes::load(b.vy + m), lanes::load(b.vz + m), contactForce, dt, sx, sy, sz, fx, fy, fz);
@@ -76,7 +76,19 @@ struct ContactLaw {
             lanes::store(b.fx + m, lanes::select(touching, fx, zero));
             lanes::store(b.fy + m, lanes::select(touching, fy, zero));
             lanes::store(b.fz + m, lanes::select(touching, fz, zero));
-            lanes::store(b.normalForce + m, contactForce);
+            Real normalForce = contactForce;
+            if constexpr (hasCohesion) {
+                // Forms (again) on contact, breaks beyond d_rupt; the forces act while it holds.
+                auto const bridged = (gap <= 0.0) | ((lanes::load(b.bridged + m) != 0.0) & (gap <= cohesion.reach()));
+                Real const capillary = cohesion(gap, lanes::load(b.pull + m), lanes::load(b.inverseDecay + m));
+                normalForce = normalForce + lanes::select(bridged, capillary, zero);
+                if constexpr (hasViscous) {
+                    Real const force = viscous(gap, rate, lanes::load(b.radiusI + m), lanes::load(b.radiusJ + m));
+                    normalForce = normalForce + lanes::select(bridged, force, zero);
+                }
+                lanes::store(b.bridged + m, lanes::select(bridged, zero + 1.0, zero));
+            }
+            lanes::store(b.normalForce + m, normalForce);
         }
         for (int m = 0; m < n; ++m) b.contact[m] = b.gap[m] < 0.0 ? 1 : 0;
     }

@@ -1,7 +1,7 @@
 #pragma once
 /// \file PairBatch.hpp
 /// Up to `capacity` interacting pairs side by side, one array per quantity (structure of
-/// arrays), for the batched pair loop of the dry law: the loop gathers the pairs' geometry,
+/// arrays), for the batched pair loop: the loop gathers the pairs' geometry,
 /// kinematics and history into it, the law evaluates them lanes::width pairs at a time without
 /// branches (ContactLaw::evaluate), and the loop adds the forces in list order. A pair's
 /// arithmetic is that of ContactLaw::operator() for one pair.
@@ -32,6 +32,10 @@ struct PairBatch {
     // The pair's history, read by the loop and updated by the law.
     double sx[capacity], sy[capacity], sz[capacity];  ///< tangential spring [m]
     std::uint8_t contact[capacity];
+    // Wet laws only: whether a bridge joins the pair (1 or 0, a double for the lanes' masks; read
+    // and updated by the law) and the bridge's constants (ContactLaw::pairConstants).
+    double bridged[capacity];
+    double pull[capacity], inverseDecay[capacity];  ///< kappa sqrt(R_i R_j) [N], 1 / lambda [1/m]
     // Set by the law.
     double normalForce[capacity];                     ///< F_n [N]
     double fx[capacity], fy[capacity], fz[capacity];  ///< f_t [N]
@@ -48,6 +52,7 @@ struct PairBatch {
             wix[m] = wiy[m] = wiz[m] = wjx[m] = wjy[m] = wjz[m] = 0.0;
             radiusI[m] = radiusJ[m] = 0.25;
             sx[m] = sy[m] = sz[m] = 0.0;
+            bridged[m] = pull[m] = inverseDecay[m] = 0.0;
             slot[m] = row[m] = partner[m] = -1;
             contact[m] = 0;
         }

@@ -31,6 +31,10 @@ struct PairForceRecord {
 
 namespace detail {
 
+/// Whether the wet laws take the batched loop: with 8 lanes (AVX-512) it is about as fast or a
+/// little faster than a pair at a time; with 2 (SSE2) it was slower (PairLoop's notes below).
+inline constexpr bool batchedWet = lanes::width >= 8;
+
 /// Nearest image of r_i - r_j for positions wrapped into [0, L): at most one period off, so a
 /// compare and a subtraction replace the division and rounding of Box::minimumImage.
 struct NearestImage {
@@ -93,8 +97,9 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
     return true;
 }
 
-/// Batched (the dry law): the listed pairs are tested in list order (no square root: apart is
-/// d^2 > (R_i + R_j)^2; those that no longer touch are released), and the touching ones are
+/// Batched (the dry law; the wet laws where batchedWet): the listed pairs are tested in list order
+/// (no square root: apart is d^2 > (R_i + R_j)^2, or beyond R_i + R_j + d_rupt for a bridged pair;
+/// those that no longer interact are released), and the interacting ones are
 /// gathered into a contact::PairBatch without a branch on the test (each pair is written at the
 /// batch's end, which only a touching pair advances: 1.04x, paired median of 15 alternated runs
 /// on the full-size dry flow). The rest of a pair (radii, velocities, history) is gathered when
@@ -105,7 +110,7 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
 /// nearly every contact slides). The forces are then added in list order, row by row, so each
 /// grain receives the same sums in the same order as in one plain pass over the list.
 template <class Law>
-PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
+PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
     constexpr int capacity = contact::PairBatch::capacity;
     PairLoopStatistics stats;
@@ -155,6 +160,12 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
             b.sy[m] = state.tangentialSpring.y();
             b.sz[m] = state.tangentialSpring.z();
             b.contact[m] = state.contact;
+            if constexpr (Law::hasCohesion) {
+                b.bridged[m] = state.bridge != 0 ? 1.0 : 0.0;
+                auto const c = constants != nullptr ? constants[b.slot[m]] : law.pairConstants(radius[i], radius[j]);
+                b.pull[m] = c.pull;
+                b.inverseDecay[m] = c.inverseDecay;
+            }
         }
         b.pad();
         // Geometry and kinematics (physics.md 3), lanes::width pairs at a time: n, g, the lever
@@ -223,6 +234,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
             auto& state = states[k];
             state.tangentialSpring = Eigen::Vector3d(b.sx[m], b.sy[m], b.sz[m]);
             state.contact = b.contact[m];
+            if constexpr (Law::hasCohesion) state.bridge = b.bridged[m] != 0.0 ? 1 : 0;
             double const gap = b.gap[m];
             if (gap < 0.0) stats.addOverlap(-gap, std::min(b.radiusI[m], b.radiusJ[m]), i, j);
             if (record != nullptr) {
@@ -233,18 +245,20 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
         b.size = 0;
     };
 
+    [[maybe_unused]] double const reach = law.reach();
     for (Index i = rowBegin; i < rowEnd; ++i) {
         auto const begin = offsets[i], end = offsets[i + 1];
         double const xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
         double const ri = radius[i];
         for (auto k = begin; k < end; ++k) {
-            // Every listed pair is written at the batch's end; only a touching one advances
-            // it. Which pairs touch is as good as random, so a branch on it would be mispredicted
-            // about once per contact.
+            // Every listed pair is written at the batch's end; only an interacting one advances
+            // it. Which pairs interact is as good as random, so a branch on it would be
+            // mispredicted about once per contact.
             Index const j = partners[k];
             Separation const d = separation(x, j, xi, yi, zi, image);
-            double const touching = ri + radius[j];
-            bool const touches = d.squared <= touching * touching;
+            double range = ri + radius[j];  // touching; a bridge reaches d_rupt further
+            if constexpr (Law::hasCohesion) range += states[k].bridge != 0 ? reach : 0.0;
+            bool const interacts = d.squared <= range * range;
             int const m = b.size;
             b.slot[m] = static_cast<std::int32_t>(k);
             b.row[m] = static_cast<std::int32_t>(i);
@@ -253,9 +267,9 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
             b.dy[m] = d.y;
             b.dz[m] = d.z;
             b.distance2[m] = d.squared;
-            b.size = m + static_cast<int>(touches);
-            // Apart with a spring left from the last contact: released (rare, so predicted).
-            if ((!touches) & states[k].active()) Law::release(states[k]);
+            b.size = m + static_cast<int>(interacts);
+            // No longer interacting, with a spring or bridge left: released (rare, so predicted).
+            if ((!interacts) & states[k].active()) Law::release(states[k]);
             if (b.size == capacity) evaluate();
         }
     }
@@ -264,9 +278,11 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r) {
     return stats;
 }
 
-/// One pair at a time (the wet laws): a bridged pair that is apart does the bridge's work only.
-/// Batched with the contacts (pairRowsBatched) it did the contact part's work too, masked away,
-/// and the wet step was slower (4.2e6 against 5.0e6 particle-steps/s on the full-size wet flow).
+/// One pair at a time (the wet laws unless batchedWet): a bridged pair that is apart does the
+/// bridge's work only. Batched (pairRowsBatched) it does the contact part's work too, masked
+/// away: with 2 lanes (SSE2) the wet step was slower that way (4.2e6 against 5.0e6
+/// particle-steps/s on the full-size wet flow); with 8 (AVX-512) the batched loop is 1.04x
+/// (paired median of 21 alternated runs, one thread).
 template <class Law>
 PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
@@ -333,12 +349,12 @@ PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::
     return stats;
 }
 
-/// The rows of a law: batched for a dry law (every pair it evaluates is a contact), one pair at
-/// a time for a wet one.
+/// The rows of a law: batched for a dry law (every pair it evaluates is a contact) and, with 8
+/// lanes, for a wet one; a wet law one pair at a time with fewer lanes.
 template <class Law>
 PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::PairConstants const* constants) {
-    if constexpr (Law::hasCohesion) return pairRowsOnePass(law, rows, constants);
-    else return pairRowsBatched(law, rows);
+    if constexpr (Law::hasCohesion && !batchedWet) return pairRowsOnePass(law, rows, constants);
+    else return pairRowsBatched(law, rows, constants);
 }
 
 }  // namespace detail

@@ -1,6 +1,8 @@
 #pragma once
 /// \file RichefeuCapillary.hpp
 
+#include "dem/core/Lanes.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -49,6 +51,13 @@ struct RichefeuCapillary {
         return -c.pull * std::exp(-gap * c.inverseDecay);
     }
     double operator()(double gap, double radiusI, double radiusJ) const { return (*this)(gap, constants(radiusI, radiusJ)); }
+    /// The same on lanes of pairs (the batched pair loop): the exponential only in the lanes
+    /// apart (in contact it is exp(-0) = 1), so each lane has operator()'s bits.
+    lanes::Real operator()(lanes::Real gap, lanes::Real pull, lanes::Real inverseDecay) const {
+        lanes::Real decay;
+        for (int l = 0; l < lanes::width; ++l) decay[l] = gap[l] > 0.0 ? std::exp(-gap[l] * inverseDecay[l]) : 1.0;
+        return -pull * decay;
+    }
 };
 
 }  // namespace dem::contact

@@ -1,6 +1,8 @@
 #pragma once
 /// \file BridgeViscous.hpp
 
+#include "dem/core/Lanes.hpp"
+
 #include <algorithm>
 #include <numbers>
 
@@ -14,12 +16,14 @@ struct BridgeViscous {
     double viscosity = 0.0;  ///< eta [Pa s]
     double roughness = 0.0;  ///< delta_0 [m]
 
-    /// c(g) [N s/m].
-    double coefficient(double gap, double radiusI, double radiusJ) const {
-        return 1.5 * std::numbers::pi * radiusI * radiusJ * viscosity / (std::max(gap, 0.0) + roughness);
+    /// c(g) [N s/m], on one pair (double) or on lanes of pairs (lanes::Real), the same arithmetic.
+    template <class T>
+    T coefficient(T gap, T radiusI, T radiusJ) const {
+        return 1.5 * std::numbers::pi * radiusI * radiusJ * viscosity / (lanes::max(gap, T{} + 0.0) + roughness);
     }
 
-    double operator()(double gap, double separationRate, double radiusI, double radiusJ) const {
+    template <class T>
+    T operator()(T gap, T separationRate, T radiusI, T radiusJ) const {
         return -coefficient(gap, radiusI, radiusJ) * separationRate;
     }
 };
