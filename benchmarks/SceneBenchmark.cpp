@@ -58,6 +58,7 @@ struct Options {
     std::string dryCase, wetCase;
     bool sort = true;
     bool lagged = false;
+    double skinFactor = 0.1;  ///< Verlet skin / d_min (wetFlowSolver's `skin`)
 };
 
 double peakRssBytes() {
@@ -127,7 +128,7 @@ void benchmark(char const* name, Options const& o, std::string const& caseDir) {
     Index const develop = caseDir.empty() || o.developGiven ? o.develop : 0;
     solver::RunControl control;
     control.deltaT = bench::dt;
-    control.skin = bench::skin;
+    control.skin = o.skinFactor * 2.0 * scene.particles.radius.minCoeff();
     control.endStep = develop;
     if (o.lagged) control.dampingVelocity = integrate::DampingVelocity::lagged;
     // Develop: contacts, bridges and rebuilds of a sheared, agitated pile.
@@ -215,9 +216,11 @@ int main(int argc, char** argv) {
         else if (arg == "--write-lammps") o.lammps = next();
         else if (arg == "--no-sort") o.sort = false;
         else if (arg == "--lagged") o.lagged = true;
+        else if (arg == "--skin") o.skinFactor = std::stod(next());
         else {
             std::cerr << "usage: sceneBenchmark [--law dry|wet|both] [--steps N] [--develop N] [--repeat N] [--threads N]"
-                         " [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged] [--case DIR | --dry-case DIR --wet-case DIR]\n";
+                         " [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged] [--skin F (x d_min, default 0.1)]"
+                         " [--case DIR | --dry-case DIR --wet-case DIR]\n";
             return 2;
         }
     }
