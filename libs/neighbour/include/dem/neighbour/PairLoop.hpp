@@ -84,12 +84,17 @@ inline Separation separation(double const* position, Index j, double xi, double 
 
 /// Whether a listed pair at |r_ij|^2 interacts, without a square root: touching, or held by a
 /// bridge within the law's reach. A pair that no longer does is released (spring, bridge).
+/// How far apart the centres of a pair may be while it interacts: touching, plus the law's reach
+/// where a bridge joins it.
+template <class Law>
+double interactionRange(contact::PairState const& state, double touching, double reach) {
+    if constexpr (Law::hasCohesion) return touching + (state.bridge != 0 ? reach : 0.0);
+    else return touching;
+}
+
 template <class Law>
 bool interacting(contact::PairState& state, double squared, double touching, double reach) {
-    double range = touching;
-    if constexpr (Law::hasCohesion) {
-        if (state.bridge != 0) range += reach;
-    }
+    double const range = interactionRange<Law>(state, touching, reach);
     if (squared > range * range) {
         if (state.active()) Law::release(state);
         return false;
@@ -101,7 +106,7 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
 /// (no square root: apart is d^2 > (R_i + R_j)^2, or beyond R_i + R_j + d_rupt for a bridged pair;
 /// those that no longer interact are released), and the interacting ones are
 /// gathered into a contact::PairBatch without a branch on the test (each pair is written at the
-/// batch's end, which only a touching pair advances: 1.04x, paired median of 15 alternated runs
+/// batch's end, which only an interacting pair advances: 1.04x, paired median of 15 alternated runs
 /// on the full-size dry flow). The rest of a pair (radii, velocities, history) is gathered when
 /// the batch is evaluated. A full batch is evaluated in loops over its pairs:
 /// geometry and kinematics, then the law (ContactLaw::evaluate), both without branches, so the
@@ -256,8 +261,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             // mispredicted about once per contact.
             Index const j = partners[k];
             Separation const d = separation(x, j, xi, yi, zi, image);
-            double range = ri + radius[j];  // touching; a bridge reaches d_rupt further
-            if constexpr (Law::hasCohesion) range += states[k].bridge != 0 ? reach : 0.0;
+            double const range = interactionRange<Law>(states[k], ri + radius[j], reach);
             bool const interacts = d.squared <= range * range;
             int const m = b.size;
             b.slot[m] = static_cast<std::int32_t>(k);
@@ -281,8 +285,8 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
 /// One pair at a time (the wet laws unless batchedWet): a bridged pair that is apart does the
 /// bridge's work only. Batched (pairRowsBatched) it does the contact part's work too, masked
 /// away: with 2 lanes (SSE2) the wet step was slower that way (4.2e6 against 5.0e6
-/// particle-steps/s on the full-size wet flow); with 8 (AVX-512) the batched loop is 1.04x
-/// (paired median of 21 alternated runs, one thread).
+/// particle-steps/s on the full-size wet flow); with 8 (AVX-512) the batched loop is 1.03x-1.04x
+/// (paired medians of 11 and 21 alternated runs, one thread).
 template <class Law>
 PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
