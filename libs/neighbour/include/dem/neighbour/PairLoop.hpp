@@ -146,7 +146,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
 
     auto evaluate = [&] {
         int const n = b.size;
-        // The rest of each touching pair: radii, v_i - v_j, w_i, w_j and its history.
+        // The rest of each interacting pair: radii, v_i - v_j, w_i, w_j and its history.
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
             auto const& state = states[b.slot[m]];
