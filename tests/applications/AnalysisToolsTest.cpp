@@ -20,12 +20,7 @@ namespace fs = std::filesystem;
 using dem::test::LatticeCase;
 using dem::test::runApplication;
 using dem::test::TemporaryCase;
-
-void writeLatticeCase(fs::path const& root) {
-    dem::test::writeLatticeCaseSettings(root);
-    dem::test::writeLatticeTimeFolder(root, "0.1", 0.1, 0.2);
-    dem::test::writeLatticeTimeFolder(root, "0.2", 0.2, 0.6);
-}
+using dem::test::writeLatticeCase;
 
 TEST(AnalysisTools, LayerProfileBagnoldFitsTheProfileItWrites) {
     TemporaryCase run("bagnoldFit");

@@ -23,12 +23,7 @@ using dem::test::LatticeCase;
 using dem::test::readText;
 using dem::test::runApplication;
 using dem::test::TemporaryCase;
-
-void writeCase(fs::path const& root) {
-    dem::test::writeLatticeCaseSettings(root);
-    dem::test::writeLatticeTimeFolder(root, "0.1", 0.1, 0.2);
-    dem::test::writeLatticeTimeFolder(root, "0.2", 0.2, 0.6);
-}
+using dem::test::writeLatticeCase;
 
 fs::path const forcePdfDir(fs::path const& root) { return root / "postProcessing" / "forcePdf"; }
 
@@ -51,7 +46,7 @@ constexpr double fluidPairs = 6 * LatticeCase::pairsPerLayer, solidPairs = 14 * 
 
 TEST(ForcePdf, WritesTheFourPdfsOfTheContractWithHandCountedBins) {
     TemporaryCase run("forcePdfContract");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     auto const r = runApplication("forcePdf", "-case " + run.path().string() + " -latestTime");
     ASSERT_EQ(r.status, 0) << r.output;
     fs::path const folder = forcePdfDir(run.path()) / "0.2";
@@ -97,7 +92,7 @@ TEST(ForcePdf, WritesTheFourPdfsOfTheContractWithHandCountedBins) {
 
 TEST(ForcePdf, TakesTheRegionsFromLayerProfile) {
     TemporaryCase run("forcePdfRegions");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     auto const profile = runApplication("layerProfile", "-case " + run.path().string() + " -latestTime");
     ASSERT_EQ(profile.status, 0) << profile.output;
     auto const r = runApplication("forcePdf", "-case " + run.path().string() + " -latestTime");
@@ -120,7 +115,7 @@ TEST(ForcePdf, TakesTheRegionsFromLayerProfile) {
 
 TEST(ForcePdf, PoolsTimeFoldersWithAverage) {
     TemporaryCase run("forcePdfAverage");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     auto const r = runApplication("forcePdf", "-case " + run.path().string() + " -average");
     ASSERT_EQ(r.status, 0) << r.output;
     fs::path const folder = forcePdfDir(run.path()) / "average_0.1_0.2";
@@ -133,7 +128,7 @@ TEST(ForcePdf, PoolsTimeFoldersWithAverage) {
 TEST(ForcePdf, PlotsWithGnuplot) {
     if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
     TemporaryCase run("forcePdfPlot");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     dem::test::writeText(run.path() / "system" / "forcePdfDict",
                          dem::test::dictionaryHeader("system", "forcePdfDict") + "bins 10;\nbinning logarithmic;\n");
     auto const r = runApplication("forcePdf", "-case " + run.path().string() + " -latestTime -plot");
@@ -155,7 +150,7 @@ void expectCleanFailure(fs::path const& root, std::string const& arguments, std:
 
 TEST(ForcePdf, BadInputIsOneClearMessageAndWritesNothing) {
     TemporaryCase run("forcePdfBad");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     dem::test::writeLatticeTimeFolder(run.path(), "0.3", 0.3, 0.6, false);  // no contacts.vtp
     expectCleanFailure(run.path(), "", "0.3/contacts.vtp: missing");
     expectCleanFailure(run.path(), "-latestTime", "0.3/contacts.vtp: missing");

@@ -20,13 +20,7 @@ using dem::test::LatticeCase;
 using dem::test::readText;
 using dem::test::runApplication;
 using dem::test::TemporaryCase;
-
-/// The case with time folders 0.1 (plug 0.2 m/s) and 0.2 (plug 0.6 m/s).
-void writeCase(fs::path const& root) {
-    dem::test::writeLatticeCaseSettings(root);
-    dem::test::writeLatticeTimeFolder(root, "0.1", 0.1, 0.2);
-    dem::test::writeLatticeTimeFolder(root, "0.2", 0.2, 0.6);
-}
+using dem::test::writeLatticeCase;
 
 std::string header(fs::path const& table) {
     std::string const text = readText(table);
@@ -38,7 +32,7 @@ fs::path const layerProfileDir(fs::path const& root) { return root / "postProces
 
 TEST(LayerProfile, WritesTheProfileAndRegionsOfTheContract) {
     TemporaryCase run("layerProfileContract");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     auto const r = runApplication("layerProfile", "-case " + run.path().string() + " -latestTime");
     ASSERT_EQ(r.status, 0) << r.output;
     fs::path const folder = layerProfileDir(run.path()) / "0.2";
@@ -74,7 +68,7 @@ TEST(LayerProfile, WritesTheProfileAndRegionsOfTheContract) {
 
 TEST(LayerProfile, AveragesTimeFoldersWithStandardErrors) {
     TemporaryCase run("layerProfileAverage");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     auto const r = runApplication("layerProfile", "-case " + run.path().string() + " -average");
     ASSERT_EQ(r.status, 0) << r.output;
     fs::path const folder = layerProfileDir(run.path()) / "average_0.1_0.2";
@@ -94,7 +88,7 @@ TEST(LayerProfile, AveragesTimeFoldersWithStandardErrors) {
 
 TEST(LayerProfile, TimeSeriesOfTheBoundaryAndTheKineticEnergy) {
     TemporaryCase run("layerProfileSeries");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     dem::test::writeText(run.path() / "postProcessing" / "energy" / "energy.dat",
                          "# time kineticEnergy normalizedKE contacts bridges rotationalEnergy\n"
                          "0 0 0 0 0 0\n0.1 1e-6 0.5 10 5 0\n0.15 2e-6 1 10 5 0\n0.2 3e-6 1.5 10 5 0\n0.3 4e-6 2 10 5 0\n");
@@ -120,7 +114,7 @@ TEST(LayerProfile, TimeSeriesOfTheBoundaryAndTheKineticEnergy) {
 
 TEST(LayerProfile, PlotsWithGnuplotOrSaysWhyNot) {
     TemporaryCase run("layerProfilePlot");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     // Without gnuplot on PATH: one line saying so, the tables still written, exit 0.
     auto const bare = runApplication("layerProfile", "-case " + run.path().string() + " -latestTime -plot");
     auto const noGnuplot = std::system(("PATH=/nonexistent " + std::string(DEM_BIN_DIR) + "/layerProfile -case " +
@@ -160,7 +154,7 @@ TEST(LayerProfile, CompareCasesGathersTheKineticEnergyAgainstTheInclination) {
     TemporaryCase root("compareCases");
     for (int alpha : {27, 23}) {
         fs::path const c = root.path() / ("alpha" + std::to_string(alpha));
-        writeCase(c);
+        writeLatticeCase(c);
         dem::test::writeText(c / "constant" / "gravity", dem::test::dictionaryHeader("constant", "gravity") +
                                                              "g 9.81;\ninclination " + std::to_string(alpha) + ";\n");
         double const plateau = alpha == 23 ? 2.0 : 8.0;
@@ -199,7 +193,7 @@ void expectCleanFailure(fs::path const& root, std::string const& arguments, std:
 
 TEST(LayerProfile, BadInputIsOneClearMessageAndWritesNothing) {
     TemporaryCase run("layerProfileBad");
-    writeCase(run.path());
+    writeLatticeCase(run.path());
     fs::path const dict = run.path() / "system" / "layerProfileDict";
     auto const head = dem::test::dictionaryHeader("system", "layerProfileDict");
     dem::test::writeText(dict, head + "nLayers 0;\nthreshold 0.05;\n");

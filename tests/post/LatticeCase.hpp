@@ -110,4 +110,12 @@ inline void writeLatticeTimeFolder(std::filesystem::path const& root, std::strin
     vtkio::writeContacts(root / name / "contacts.vtp", c, p, box, info, vtkio::WriteFormat::ascii);
 }
 
+/// The analysis tests' case: the settings and two time folders, 0.1 (plug 0.2 m/s) and 0.2
+/// (plug 0.6 m/s).
+inline void writeLatticeCase(std::filesystem::path const& root) {
+    writeLatticeCaseSettings(root);
+    writeLatticeTimeFolder(root, "0.1", 0.1, 0.2);
+    writeLatticeTimeFolder(root, "0.2", 0.2, 0.6);
+}
+
 }  // namespace dem::test
