@@ -131,25 +131,22 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
         double springScale = 0.0;
         for (auto const& [key, o] : oracle.states) springScale = std::max(springScale, o.tangentialSpring.norm());
         std::size_t listedActive = 0;
-        for (Index i = 0; i + 1 < static_cast<Index>(list.offsets().size()); ++i) {
-            for (auto k = list.offsets()[static_cast<std::size_t>(i)]; k < list.offsets()[static_cast<std::size_t>(i) + 1]; ++k) {
-                Index const j = list.neighbours()[static_cast<std::size_t>(k)];
-                auto const& s = list.states()[static_cast<std::size_t>(k)];
-                auto const& o = oracle.states[{i, j}];
-                EXPECT_EQ(s.contact, o.contact) << i << " " << j;
-                EXPECT_EQ(s.bridge, o.bridge) << i << " " << j;
-                EXPECT_LE((s.tangentialSpring - o.tangentialSpring).norm(), 1e-12 * springScale);
-                listedActive += s.active() ? 1 : 0;
-                contacts += s.contact;
-                if (s.contact != 0) {
-                    // On the cap: |f_t| = mu f_n, i.e. the spring was reset; count those.
-                    Eigen::Vector3d const d = box.minimumImage(loopGrains.position.col(i) - loopGrains.position.col(j));
-                    double const h = loopGrains.radius[i] + loopGrains.radius[j] - d.norm();
-                    sliding += law.tangential.stiffness * s.tangentialSpring.norm() > 0.9 * law.tangential.friction * 1e6 * h ? 1 : 0;
-                }
-                if (s.bridge != 0 && s.contact == 0) ++bridgedApart;
+        list.forEachPair([&](Index i, Index j, std::size_t k) {
+            auto const& s = list.states()[k];
+            auto const& o = oracle.states[{i, j}];
+            EXPECT_EQ(s.contact, o.contact) << i << " " << j;
+            EXPECT_EQ(s.bridge, o.bridge) << i << " " << j;
+            EXPECT_LE((s.tangentialSpring - o.tangentialSpring).norm(), 1e-12 * springScale);
+            listedActive += s.active() ? 1 : 0;
+            contacts += s.contact;
+            if (s.contact != 0) {
+                // On the cap: |f_t| = mu f_n, i.e. the spring was reset; count those.
+                Eigen::Vector3d const d = box.minimumImage(loopGrains.position.col(i) - loopGrains.position.col(j));
+                double const h = loopGrains.radius[i] + loopGrains.radius[j] - d.norm();
+                sliding += law.tangential.stiffness * s.tangentialSpring.norm() > 0.9 * law.tangential.friction * 1e6 * h ? 1 : 0;
             }
-        }
+            if (s.bridge != 0 && s.contact == 0) ++bridgedApart;
+        });
         std::size_t oracleActive = 0;
         for (auto const& [key, s] : oracle.states) oracleActive += s.active() ? 1 : 0;
         EXPECT_EQ(listedActive, oracleActive) << "an unlisted pair interacts in the oracle";

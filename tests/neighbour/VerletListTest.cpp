@@ -71,19 +71,15 @@ std::set<IdPair> oracle(ParticleArrays const& p, Box const& box) {
 /// The listed pairs; fails on a duplicate, a row partner j <= i or a fixed-fixed pair.
 std::set<IdPair> listed(VerletList const& list, ParticleArrays const& p) {
     std::set<IdPair> pairs;
-    auto const& offsets = list.offsets();
-    EXPECT_EQ(offsets.size(), static_cast<std::size_t>(p.size()) + 1);
-    for (Index i = 0; i < p.size(); ++i) {
-        for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
-            Index const j = list.neighbours()[static_cast<std::size_t>(k)];
-            EXPECT_GT(j, i) << "a half list holds each pair in the row of its lower index";
-            EXPECT_FALSE(p.fixed[static_cast<std::size_t>(i)] != 0 && p.fixed[static_cast<std::size_t>(j)] != 0)
-                << "fixed-fixed pair listed";
-            bool const inserted = pairs.insert(key(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)])).second;
-            EXPECT_TRUE(inserted) << "pair " << p.id[static_cast<std::size_t>(i)] << "-" << p.id[static_cast<std::size_t>(j)]
-                                  << " listed twice";
-        }
-    }
+    EXPECT_EQ(list.offsets().size(), static_cast<std::size_t>(p.size()) + 1);
+    list.forEachPair([&](Index i, Index j, std::size_t) {
+        EXPECT_GT(j, i) << "a half list holds each pair in the row of its lower index";
+        EXPECT_FALSE(p.fixed[static_cast<std::size_t>(i)] != 0 && p.fixed[static_cast<std::size_t>(j)] != 0)
+            << "fixed-fixed pair listed";
+        bool const inserted = pairs.insert(key(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)])).second;
+        EXPECT_TRUE(inserted) << "pair " << p.id[static_cast<std::size_t>(i)] << "-" << p.id[static_cast<std::size_t>(j)]
+                              << " listed twice";
+    });
     return pairs;
 }
 
@@ -195,36 +191,28 @@ contact::PairState asSeenFrom(GrainId idI, GrainId idJ) {
 }
 
 void assignStates(VerletList& list, ParticleArrays const& p) {
-    auto const& offsets = list.offsets();
-    for (Index i = 0; i < p.size(); ++i) {
-        for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
-            Index const j = list.neighbours()[static_cast<std::size_t>(k)];
-            list.states()[static_cast<std::size_t>(k)] = asSeenFrom(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]);
-        }
-    }
+    list.forEachPair([&](Index i, Index j, std::size_t k) {
+        list.states()[k] = asSeenFrom(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]);
+    });
 }
 
 /// Every listed pair that was in `carried` holds its state, oriented by its row; the others are fresh.
 void expectStates(VerletList const& list, ParticleArrays const& p, std::set<IdPair> const& carried, char const* when) {
-    auto const& offsets = list.offsets();
     int checked = 0, flipped = 0;
-    for (Index i = 0; i < p.size(); ++i) {
-        for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
-            Index const j = list.neighbours()[static_cast<std::size_t>(k)];
-            GrainId const a = p.id[static_cast<std::size_t>(i)], b = p.id[static_cast<std::size_t>(j)];
-            auto const& s = list.states()[static_cast<std::size_t>(k)];
-            if (carried.count(key(a, b)) != 0) {
-                auto const expected = asSeenFrom(a, b);
-                EXPECT_EQ(s.tangentialSpring, expected.tangentialSpring) << when << ": pair " << a << "-" << b;
-                EXPECT_EQ(s.bridge, expected.bridge) << when;
-                EXPECT_EQ(s.contact, expected.contact) << when;
-                ++checked;
-                flipped += a > b ? 1 : 0;
-            } else {
-                EXPECT_FALSE(s.active()) << when << ": a new pair starts without history";
-            }
+    list.forEachPair([&](Index i, Index j, std::size_t k) {
+        GrainId const a = p.id[static_cast<std::size_t>(i)], b = p.id[static_cast<std::size_t>(j)];
+        auto const& s = list.states()[k];
+        if (carried.count(key(a, b)) != 0) {
+            auto const expected = asSeenFrom(a, b);
+            EXPECT_EQ(s.tangentialSpring, expected.tangentialSpring) << when << ": pair " << a << "-" << b;
+            EXPECT_EQ(s.bridge, expected.bridge) << when;
+            EXPECT_EQ(s.contact, expected.contact) << when;
+            ++checked;
+            flipped += a > b ? 1 : 0;
+        } else {
+            EXPECT_FALSE(s.active()) << when << ": a new pair starts without history";
         }
-    }
+    });
     EXPECT_GT(checked, 20) << when;
     EXPECT_GT(flipped, 0) << when << ": some pairs must be held from their higher id";
 }

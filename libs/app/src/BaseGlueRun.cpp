@@ -67,18 +67,12 @@ double largestSeamOverlap(ParticleArrays const& p, Box const& box) {
     neighbour::VerletList list(0.0, 1e-3 * 2.0 * p.radius.minCoeff());
     list.build(p, box);
     double worst = 0.0;
-    auto const& offsets = list.offsets();
-    auto const& partners = list.neighbours();
-    for (Index i = 0; i < p.size(); ++i) {
-        for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
-            Index const j = partners[static_cast<std::size_t>(k)];
-            Eigen::Vector3d const direct = p.position.col(i) - p.position.col(j);
-            Eigen::Vector3d const image = box.minimumImage(direct);
-            if ((direct - image).squaredNorm() == 0.0) continue;  // not across a seam
-            double const overlap = p.radius[i] + p.radius[j] - image.norm();
-            worst = std::max(worst, overlap);
-        }
-    }
+    list.forEachPair([&](Index i, Index j, std::size_t) {
+        Eigen::Vector3d const direct = p.position.col(i) - p.position.col(j);
+        Eigen::Vector3d const image = box.minimumImage(direct);
+        if ((direct - image).squaredNorm() == 0.0) return;  // not across a seam
+        worst = std::max(worst, p.radius[i] + p.radius[j] - image.norm());
+    });
     return worst / (2.0 * p.radius.minCoeff());
 }
 

@@ -17,23 +17,18 @@ namespace {
 double projectionSweep(ParticleArrays& p, neighbour::VerletList const& list, Eigen::VectorXd const& radius,
                        Eigen::Vector3d const& lower, Eigen::Vector3d const& upper) {
     double worst = 0.0;
-    auto const& offsets = list.offsets();
-    auto const& partners = list.neighbours();
-    for (Index i = 0; i < p.size(); ++i) {
-        for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
-            Index const j = partners[static_cast<std::size_t>(k)];
-            Eigen::Vector3d const d = p.position.col(i) - p.position.col(j);
-            double const touching = radius[i] + radius[j];
-            double const dist2 = d.squaredNorm();
-            if (dist2 >= touching * touching) continue;
-            double const dist = std::sqrt(dist2);
-            double const overlap = touching - dist;
-            worst = std::max(worst, overlap);
-            Eigen::Vector3d const n = dist > 0.0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitZ();
-            p.position.col(i) += (radius[j] / touching * overlap) * n;
-            p.position.col(j) -= (radius[i] / touching * overlap) * n;
-        }
-    }
+    list.forEachPair([&](Index i, Index j, std::size_t) {
+        Eigen::Vector3d const d = p.position.col(i) - p.position.col(j);
+        double const touching = radius[i] + radius[j];
+        double const dist2 = d.squaredNorm();
+        if (dist2 >= touching * touching) return;
+        double const dist = std::sqrt(dist2);
+        double const overlap = touching - dist;
+        worst = std::max(worst, overlap);
+        Eigen::Vector3d const n = dist > 0.0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitZ();
+        p.position.col(i) += (radius[j] / touching * overlap) * n;
+        p.position.col(j) -= (radius[i] / touching * overlap) * n;
+    });
     for (Index i = 0; i < p.size(); ++i) {
         for (int a = 0; a < 3; ++a) {
             double const below = lower[a] + radius[i] - p.position(a, i);
@@ -115,13 +110,9 @@ GeometricCompactionResult compactGeometrically(ParticleArrays& p, Eigen::Vector3
     list = neighbour::VerletList(0.0, 0.1 * dMin);
     list.build(p, open);
     double worst = 0.0;
-    auto const& offsets = list.offsets();
-    for (Index i = 0; i < p.size(); ++i) {
-        for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
-            Index const j = list.neighbours()[static_cast<std::size_t>(k)];
-            worst = std::max(worst, p.radius[i] + p.radius[j] - (p.position.col(i) - p.position.col(j)).norm());
-        }
-    }
+    list.forEachPair([&](Index i, Index j, std::size_t) {
+        worst = std::max(worst, p.radius[i] + p.radius[j] - (p.position.col(i) - p.position.col(j)).norm());
+    });
     result.largestOverlap = worst / dMin;
     return result;
 }

@@ -114,6 +114,18 @@ public:
     std::vector<contact::PairState>& states() { return states_; }
     std::vector<contact::PairState> const& states() const { return states_; }
     std::size_t pairCount() const { return neighbours_.size(); }
+
+    /// Calls f(i, j, k) for every listed pair, row by row: i the row (the lower index), j the
+    /// partner, k the pair's slot in neighbours() and states(). For the loops outside the step
+    /// (checks, set-up, tests); the step's pair loops walk the rows themselves.
+    template <class F>
+    void forEachPair(F&& f) const {
+        for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
+            for (auto k = static_cast<std::size_t>(offsets_[i]); k < static_cast<std::size_t>(offsets_[i + 1]); ++k) {
+                f(static_cast<Index>(i), static_cast<Index>(neighbours_[k]), k);
+            }
+        }
+    }
     long long buildCount() const { return builds_; }
 
     /// Bytes held besides the rows and states (reference positions, ids, cells), for the benchmarks.
