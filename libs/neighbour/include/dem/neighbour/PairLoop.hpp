@@ -82,8 +82,6 @@ inline Separation separation(double const* position, Index j, double xi, double 
     return {dx, dy, dz, dx * dx + dy * dy + dz * dz};
 }
 
-/// Whether a listed pair at |r_ij|^2 interacts, without a square root: touching, or held by a
-/// bridge within the law's reach. A pair that no longer does is released (spring, bridge).
 /// How far apart the centres of a pair may be while it interacts: touching, plus the law's reach
 /// where a bridge joins it.
 template <class Law>
@@ -92,6 +90,8 @@ double interactionRange(contact::PairState const& state, double touching, double
     else return touching;
 }
 
+/// Whether a listed pair at |r_ij|^2 interacts, without a square root: touching, or held by a
+/// bridge within the law's reach. A pair that no longer does is released (spring, bridge).
 template <class Law>
 bool interacting(contact::PairState& state, double squared, double touching, double reach) {
     double const range = interactionRange<Law>(state, touching, reach);
