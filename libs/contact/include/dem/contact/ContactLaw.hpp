@@ -55,8 +55,9 @@ struct ContactLaw {
     /// The forces of a batch of interacting pairs (the batched pair loop), updating their
     /// springs, contact flags and (wet) bridge flags in the batch: for each pair what operator()
     /// gives. One loop without branches, lanes::width pairs at a time, over the batch padded to
-    /// whole lanes (PairBatch::pad). A wet law's bridged pairs that are apart do the contact part's
-    /// work too, masked away: with 8 lanes (AVX-512) that is cheaper than a pair at a time.
+    /// whole lanes (PairBatch::pad). The batch holds the pairs in contact (g <= 0) and, for a wet
+    /// law, may hold bridged pairs apart, whose contact part is masked away (the pair loop gives
+    /// those to evaluateApart).
     void evaluate(PairBatch& b, double dt) const {
         using lanes::Real;
         int const n = b.size;  // read once: the stores below may alias it, as far as the compiler knows
@@ -91,6 +92,30 @@ struct ContactLaw {
             lanes::store(b.normalForce + m, normalForce);
         }
         for (int m = 0; m < n; ++m) b.contact[m] = b.gap[m] < 0.0 ? 1 : 0;
+    }
+
+    /// The normal forces of a batch of bridged pairs that are apart (g > 0 as the pair loop found
+    /// them), updating their bridge flags: what operator() gives such a pair (no contact force, no
+    /// tangential force; the loop drops the spring), lanes::width pairs at a time. A pair found
+    /// beyond d_rupt loses its bridge and gets no force. A wet law's only.
+    void evaluateApart(BridgeBatch& b) const
+        requires hasCohesion
+    {
+        using lanes::Real;
+        int const n = b.size;
+        for (int m = 0; m < n; m += lanes::width) {
+            Real const gap = lanes::load(b.gap + m);
+            Real const zero{};
+            // 0 < g, or g = 0 where the scan's test of |r_ij|^2 rounds the other way (no contact force then either).
+            auto const bridged = gap <= cohesion.reach();
+            Real force = zero + cohesion(gap, lanes::load(b.pull + m), lanes::load(b.inverseDecay + m));
+            if constexpr (hasViscous) {
+                force = force + viscous(gap, lanes::load(b.separationRate + m), lanes::load(b.radiusI + m),
+                                        lanes::load(b.radiusJ + m));
+            }
+            lanes::store(b.normalForce + m, lanes::select(bridged, force, zero));
+            lanes::store(b.bridged + m, lanes::select(bridged, zero + 1.0, zero));
+        }
     }
 
     /// The force on i for one pair, updating the pair's state (spring, bridge) for time step dt.

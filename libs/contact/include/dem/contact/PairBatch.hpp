@@ -4,7 +4,9 @@
 /// arrays), for the batched pair loop: the loop gathers the pairs' geometry,
 /// kinematics and history into it, the law evaluates them lanes::width pairs at a time without
 /// branches (ContactLaw::evaluate), and the loop adds the forces in list order. A pair's
-/// arithmetic is that of ContactLaw::operator() for one pair.
+/// arithmetic is that of ContactLaw::operator() for one pair. A wet law's bridged pairs that are
+/// apart go to a BridgeBatch instead: their force is normal only, so they need neither the
+/// rotations nor the spring (ContactLaw::evaluateApart).
 
 #include "dem/core/Lanes.hpp"
 
@@ -12,17 +14,36 @@
 
 namespace dem::contact {
 
-struct PairBatch {
+/// What the pair loop's scan of the list writes of each pair it keeps: the list entry, the two
+/// grains, r_ij and |r_ij|^2. The first part of either batch, so the scan writes a pair to one
+/// or the other through one pointer, without a branch.
+struct PairCandidates {
     static constexpr int capacity = 64;  ///< a whole number of lanes::width
     int size = 0;
-    // Gathered by the pair loop: r_ij, |r_ij|^2, v_i - v_j, w_i, w_j.
     alignas(64) double dx[capacity], dy[capacity], dz[capacity], distance2[capacity];
-    alignas(64) double dvx[capacity], dvy[capacity], dvz[capacity];
-    alignas(64) double wix[capacity], wiy[capacity], wiz[capacity], wjx[capacity], wjy[capacity], wjz[capacity];
-    // Set by the pair loop.
     std::int32_t slot[capacity];     ///< the pair's list entry
     std::int32_t row[capacity];      ///< grain i
     std::int32_t partner[capacity];  ///< grain j
+
+  protected:
+    /// Entries size .. the next whole number of lanes, well apart (|r_ij| = 1 m); returns that number.
+    int padCandidates() {
+        int const end = (size + lanes::width - 1) / lanes::width * lanes::width;
+        for (int m = size; m < end; ++m) {
+            dx[m] = 1.0;
+            dy[m] = dz[m] = 0.0;
+            distance2[m] = 1.0;
+            slot[m] = row[m] = partner[m] = -1;
+        }
+        return end;
+    }
+};
+
+struct PairBatch : PairCandidates {
+    // Gathered by the pair loop: v_i - v_j, w_i, w_j.
+    alignas(64) double dvx[capacity], dvy[capacity], dvz[capacity];
+    alignas(64) double wix[capacity], wiy[capacity], wiz[capacity], wjx[capacity], wjy[capacity], wjz[capacity];
+    // Set by the pair loop.
     alignas(64) double nx[capacity], ny[capacity], nz[capacity];  ///< unit normal, from j to i
     double gap[capacity];                             ///< g [m]
     double radiusI[capacity], radiusJ[capacity];      ///< [m]
@@ -43,18 +64,40 @@ struct PairBatch {
     /// Entries size .. the next whole number of lanes: pairs well apart, at rest and without
     /// history, so that the lanes past the end compute finite numbers that nothing reads.
     void pad() {
-        int const end = (size + lanes::width - 1) / lanes::width * lanes::width;
-        for (int m = size; m < end; ++m) {
-            dx[m] = 1.0;
-            dy[m] = dz[m] = 0.0;
-            distance2[m] = 1.0;
+        int const begin = size, end = padCandidates();
+        for (int m = begin; m < end; ++m) {
             dvx[m] = dvy[m] = dvz[m] = 0.0;
             wix[m] = wiy[m] = wiz[m] = wjx[m] = wjy[m] = wjz[m] = 0.0;
             radiusI[m] = radiusJ[m] = 0.25;
             sx[m] = sy[m] = sz[m] = 0.0;
             bridged[m] = pull[m] = inverseDecay[m] = 0.0;
-            slot[m] = row[m] = partner[m] = -1;
             contact[m] = 0;
+        }
+    }
+};
+
+/// Up to `capacity` bridged pairs that are apart (wet laws): a normal force only (capillary and
+/// viscous), so the loop gathers neither angular velocities nor springs and adds no torque.
+struct BridgeBatch : PairCandidates {
+    // Gathered by the pair loop: radii, v_i - v_j, the bridge's constants (ContactLaw::pairConstants).
+    alignas(64) double radiusI[capacity], radiusJ[capacity];
+    alignas(64) double dvx[capacity], dvy[capacity], dvz[capacity];
+    alignas(64) double pull[capacity], inverseDecay[capacity];  ///< kappa sqrt(R_i R_j) [N], 1 / lambda [1/m]
+    // Set by the pair loop.
+    alignas(64) double nx[capacity], ny[capacity], nz[capacity];  ///< unit normal, from j to i
+    double gap[capacity];             ///< g [m]
+    double separationRate[capacity];  ///< dg/dt [m/s]
+    // Set by the law.
+    double normalForce[capacity];  ///< F_n [N]
+    double bridged[capacity];      ///< 1 while the bridge holds, 0 once it broke (g > d_rupt)
+
+    /// As PairBatch::pad.
+    void pad() {
+        int const begin = size, end = padCandidates();
+        for (int m = begin; m < end; ++m) {
+            radiusI[m] = radiusJ[m] = 0.25;
+            dvx[m] = dvy[m] = dvz[m] = 0.0;
+            pull[m] = inverseDecay[m] = 0.0;
         }
     }
 };

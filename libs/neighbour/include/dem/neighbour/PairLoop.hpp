@@ -31,8 +31,8 @@ struct PairForceRecord {
 
 namespace detail {
 
-/// Whether the wet laws take the batched loop: with 8 lanes (AVX-512) it is about as fast or a
-/// little faster than a pair at a time; with 2 (SSE2) it was slower (PairLoop's notes below).
+/// Whether the wet laws take the batched loop: with 8 lanes (AVX-512) it is faster than a pair at
+/// a time; with 2 (SSE2) a little slower (PairLoop's notes below).
 inline constexpr bool batchedWet = lanes::width >= 8;
 
 /// Nearest image of r_i - r_j for positions wrapped into [0, L): at most one period off, so a
@@ -102,22 +102,48 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
     return true;
 }
 
+/// The sums of force and torque on the grain of one row, added to its grain when the row closes.
+struct OpenRow {
+    Index row = -1;
+    double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+
+    void close(double* force, double* torque) const {
+        if (row < 0) return;
+        force[3 * row] += fx;
+        force[3 * row + 1] += fy;
+        force[3 * row + 2] += fz;
+        torque[3 * row] += tx;
+        torque[3 * row + 1] += ty;
+        torque[3 * row + 2] += tz;
+    }
+    /// Make row i the open one (closing the one before).
+    void moveTo(Index i, double* force, double* torque) {
+        if (i == row) return;
+        close(force, torque);
+        *this = OpenRow{};
+        row = i;
+    }
+};
+
 /// Batched (the dry law; the wet laws where batchedWet): the listed pairs are tested in list order
 /// (no square root: apart is d^2 > (R_i + R_j)^2, or beyond R_i + R_j + d_rupt for a bridged pair;
 /// those that no longer interact are released), and the interacting ones are
-/// gathered into a contact::PairBatch without a branch on the test (each pair is written at the
-/// batch's end, which only an interacting pair advances: 1.04x, paired median of 15 alternated runs
-/// on the full-size dry flow). The rest of a pair (radii, velocities, history) is gathered when
-/// the batch is evaluated. A full batch is evaluated in loops over its pairs:
-/// geometry and kinematics, then the law (ContactLaw::evaluate), both without branches, so the
-/// compiler vectorises them and the processor overlaps many pairs' square roots and divisions
-/// (one pair at a time, each pair's long chain of dependent operations was the cost: in a flow
-/// nearly every contact slides). The forces are then added in list order, row by row, so each
-/// grain receives the same sums in the same order as in one plain pass over the list.
+/// gathered without a branch on the test (each pair is written at a batch's end, which only an
+/// interacting pair advances: 1.04x, paired median of 15 alternated runs on the full-size dry
+/// flow). Pairs in contact go to a contact::PairBatch; a wet law's bridged pairs that are apart go
+/// to a contact::BridgeBatch (the batch is picked through a pointer, again without a branch): their
+/// force is normal only, so they skip the rotations, the spring and the torques. The rest of a pair
+/// (radii, velocities, history) is gathered when its batch is evaluated. A full batch is evaluated
+/// in loops over its pairs: geometry and kinematics, then the law (ContactLaw::evaluate or
+/// evaluateApart), both without branches, so the compiler vectorises them and the processor
+/// overlaps many pairs' square roots and divisions (one pair at a time, each pair's long chain of
+/// dependent operations was the cost: in a flow nearly every contact slides). The forces are then
+/// added in list order, row by row; with two batches a grain's sums come in another order than in
+/// one plain pass (the same to round-off), still fixed by the list alone.
 template <class Law>
 PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
-    constexpr int capacity = contact::PairBatch::capacity;
+    constexpr int capacity = contact::PairCandidates::capacity;
     PairLoopStatistics stats;
     auto const* const offsets = list.offsets().data();
     auto const* const partners = list.neighbours().data();
@@ -128,20 +154,37 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     double const* const w = angularVelocity.data();
     double* const force = p.force.data();
     double* const torque = p.torque.data();
+    using lanes::load;
+    using lanes::Real;
+    using lanes::store;
 
     contact::PairBatch b;
-
-    // The row whose sums are open, and its sums.
-    Index open = -1;
-    double fix = 0.0, fiy = 0.0, fiz = 0.0, tix = 0.0, tiy = 0.0, tiz = 0.0;
-    auto closeRow = [&] {
-        if (open < 0) return;
-        force[3 * open] += fix;
-        force[3 * open + 1] += fiy;
-        force[3 * open + 2] += fiz;
-        torque[3 * open] += tix;
-        torque[3 * open + 1] += tiy;
-        torque[3 * open + 2] += tiz;
+    OpenRow open;  // the row whose sums are open (contacts)
+    // Where the force on j of a pair goes: p.force, or the spill of rows of a later thread.
+    auto forceOn = [&](Index j) { return j < directEnd ? force + 3 * j : spillForce + 3 * (j - directEnd); };
+    auto torqueOn = [&](Index j) { return j < directEnd ? torque + 3 * j : spillTorque + 3 * (j - directEnd); };
+    // What either batch gathers of its pair m (grains i, j): radii, v_i - v_j and (wet laws) the
+    // bridge's constants.
+    auto gatherRadiiAndVelocity = [&](auto& t, int m, Index i, Index j) {
+        t.radiusI[m] = radius[i];
+        t.radiusJ[m] = radius[j];
+        t.dvx[m] = v[3 * i] - v[3 * j];
+        t.dvy[m] = v[3 * i + 1] - v[3 * j + 1];
+        t.dvz[m] = v[3 * i + 2] - v[3 * j + 2];
+        if constexpr (Law::hasCohesion) {
+            auto const c = constants != nullptr ? constants[t.slot[m]] : law.pairConstants(radius[i], radius[j]);
+            t.pull[m] = c.pull;
+            t.inverseDecay[m] = c.inverseDecay;
+        }
+    };
+    // |r_ij| and the unit normal n = r_ij / |r_ij| of the lanes of pairs m .. m + lanes::width - 1.
+    struct Normal {
+        Real distance, x, y, z;
+    };
+    auto normalOf = [](contact::PairCandidates const& t, int m) {
+        Real const distance = lanes::sqrt(load(t.distance2 + m));
+        Real const inverse = 1.0 / distance;
+        return Normal{distance, load(t.dx + m) * inverse, load(t.dy + m) * inverse, load(t.dz + m) * inverse};
     };
 
     auto evaluate = [&] {
@@ -150,11 +193,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
             auto const& state = states[b.slot[m]];
-            b.radiusI[m] = radius[i];
-            b.radiusJ[m] = radius[j];
-            b.dvx[m] = v[3 * i] - v[3 * j];
-            b.dvy[m] = v[3 * i + 1] - v[3 * j + 1];
-            b.dvz[m] = v[3 * i + 2] - v[3 * j + 2];
+            gatherRadiiAndVelocity(b, m, i, j);
             b.wix[m] = w[3 * i];
             b.wiy[m] = w[3 * i + 1];
             b.wiz[m] = w[3 * i + 2];
@@ -165,24 +204,14 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             b.sy[m] = state.tangentialSpring.y();
             b.sz[m] = state.tangentialSpring.z();
             b.contact[m] = state.contact;
-            if constexpr (Law::hasCohesion) {
-                b.bridged[m] = state.bridge != 0 ? 1.0 : 0.0;
-                auto const c = constants != nullptr ? constants[b.slot[m]] : law.pairConstants(radius[i], radius[j]);
-                b.pull[m] = c.pull;
-                b.inverseDecay[m] = c.inverseDecay;
-            }
+            if constexpr (Law::hasCohesion) b.bridged[m] = state.bridge != 0 ? 1.0 : 0.0;
         }
         b.pad();
         // Geometry and kinematics (physics.md 3), lanes::width pairs at a time: n, g, the lever
         // arms R - h/2, dg/dt = (v_i - v_j).n and v_t = v_rel - (v_rel.n) n with
         // v_rel = (v_i - v_j) - (a_i w_i + a_j w_j) x n.
-        using lanes::load;
-        using lanes::Real;
-        using lanes::store;
         for (int m = 0; m < n; m += lanes::width) {
-            Real const distance = lanes::sqrt(load(b.distance2 + m));
-            Real const inverse = 1.0 / distance;
-            Real const nx = load(b.dx + m) * inverse, ny = load(b.dy + m) * inverse, nz = load(b.dz + m) * inverse;
+            auto const [distance, nx, ny, nz] = normalOf(b, m);
             Real const ri = load(b.radiusI + m), rj = load(b.radiusJ + m);
             Real const gap = distance - (ri + rj);
             Real const overlap = lanes::max(-gap, Real{});
@@ -211,25 +240,21 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
             auto const k = b.slot[m];
-            if (i != open) {
-                closeRow();
-                open = i;
-                fix = fiy = fiz = tix = tiy = tiz = 0.0;
-            }
+            open.moveTo(i, force, torque);
             double const nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
             double const fn = b.normalForce[m], ftx = b.fx[m], fty = b.fy[m], ftz = b.fz[m];
             double const fx = fn * nx + ftx, fy = fn * ny + fty, fz = fn * nz + ftz;
             // tau_i = -a_i n x f_t, tau_j = -a_j n x f_t
             double const cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
-            fix += fx;
-            fiy += fy;
-            fiz += fz;
+            open.fx += fx;
+            open.fy += fy;
+            open.fz += fz;
             double const ai = b.armI[m], aj = b.armJ[m];
-            tix -= ai * cx;
-            tiy -= ai * cy;
-            tiz -= ai * cz;
-            double* const fj = j < directEnd ? force + 3 * j : spillForce + 3 * (j - directEnd);
-            double* const tj = j < directEnd ? torque + 3 * j : spillTorque + 3 * (j - directEnd);
+            open.tx -= ai * cx;
+            open.ty -= ai * cy;
+            open.tz -= ai * cz;
+            double* const fj = forceOn(j);
+            double* const tj = torqueOn(j);
             fj[0] -= fx;
             fj[1] -= fy;
             fj[2] -= fz;
@@ -250,43 +275,122 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         b.size = 0;
     };
 
+    // Wet laws: the bridged pairs apart, and the row whose sums of their forces are open.
+    [[maybe_unused]] contact::BridgeBatch bridges;
+    [[maybe_unused]] OpenRow openApart;
+    [[maybe_unused]] auto evaluateApart = [&] {
+        if constexpr (Law::hasCohesion) {
+            auto& c = bridges;
+            int const n = c.size;
+            for (int m = 0; m < n; ++m) {
+                gatherRadiiAndVelocity(c, m, c.row[m], c.partner[m]);
+            }
+            c.pad();
+            // n, g and dg/dt as for a contact.
+            for (int m = 0; m < n; m += lanes::width) {
+                auto const [distance, nx, ny, nz] = normalOf(c, m);
+                store(c.nx + m, nx);
+                store(c.ny + m, ny);
+                store(c.nz + m, nz);
+                store(c.gap + m, distance - (load(c.radiusI + m) + load(c.radiusJ + m)));
+                store(c.separationRate + m, load(c.dvx + m) * nx + load(c.dvy + m) * ny + load(c.dvz + m) * nz);
+            }
+            law.evaluateApart(c);
+            for (int m = 0; m < n; ++m) {
+                Index const i = c.row[m], j = c.partner[m];
+                auto const k = c.slot[m];
+                openApart.moveTo(i, force, torque);
+                double const fn = c.normalForce[m];
+                double const fx = fn * c.nx[m], fy = fn * c.ny[m], fz = fn * c.nz[m];
+                openApart.fx += fx;
+                openApart.fy += fy;
+                openApart.fz += fz;
+                double* const fj = forceOn(j);
+                fj[0] -= fx;
+                fj[1] -= fy;
+                fj[2] -= fz;
+                // Apart: no spring (physics.md 3), and the bridge holds or broke.
+                auto& state = states[k];
+                state.tangentialSpring.setZero();
+                state.contact = 0;
+                state.bridge = c.bridged[m] != 0.0 ? 1 : 0;
+                if (record != nullptr) record->normalForce[static_cast<std::size_t>(k)] = fn;
+            }
+            c.size = 0;
+        }
+    };
+
     [[maybe_unused]] double const reach = law.reach();
+    // The batches' sizes, kept in registers during the scan (through memory, each pair's write
+    // would wait for the last pair's size to come back from its store).
+    int contacts = 0;
+    [[maybe_unused]] int apart = 0;
     for (Index i = rowBegin; i < rowEnd; ++i) {
         auto const begin = offsets[i], end = offsets[i + 1];
         double const xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
         double const ri = radius[i];
         for (auto k = begin; k < end; ++k) {
-            // Every listed pair is written at the batch's end; only an interacting one advances
+            // Every listed pair is written at a batch's end; only an interacting one advances
             // it. Which pairs interact is as good as random, so a branch on it would be
             // mispredicted about once per contact.
             Index const j = partners[k];
             Separation const d = separation(x, j, xi, yi, zi, image);
-            double const range = interactionRange<Law>(states[k], ri + radius[j], reach);
+            double const touching = ri + radius[j];
+            double const range = interactionRange<Law>(states[k], touching, reach);
             bool const interacts = d.squared <= range * range;
-            int const m = b.size;
-            b.slot[m] = static_cast<std::int32_t>(k);
-            b.row[m] = static_cast<std::int32_t>(i);
-            b.partner[m] = static_cast<std::int32_t>(j);
-            b.dx[m] = d.x;
-            b.dy[m] = d.y;
-            b.dz[m] = d.z;
-            b.distance2[m] = d.squared;
-            b.size = m + static_cast<int>(interacts);
+            bool inContact = true;
+            if constexpr (Law::hasCohesion) inContact = d.squared <= touching * touching;
+            // The pair is written at the end of both batches (wet laws): stores are cheaper than
+            // picking one batch, by a branch (mispredicted) or through a pointer (which makes each
+            // pair's stores wait for the last pair's choice).
+            auto write = [&](contact::PairCandidates& t, int m) {
+                t.slot[m] = static_cast<std::int32_t>(k);
+                t.row[m] = static_cast<std::int32_t>(i);
+                t.partner[m] = static_cast<std::int32_t>(j);
+                t.dx[m] = d.x;
+                t.dy[m] = d.y;
+                t.dz[m] = d.z;
+                t.distance2[m] = d.squared;
+            };
+            write(b, contacts);
+            contacts += static_cast<int>(interacts & inContact);
+            if constexpr (Law::hasCohesion) {
+                write(bridges, apart);
+                apart += static_cast<int>(interacts & !inContact);
+            }
             // No longer interacting, with a spring or bridge left: released (rare, so predicted).
             if ((!interacts) & states[k].active()) Law::release(states[k]);
-            if (b.size == capacity) evaluate();
+            if (contacts == capacity) {
+                b.size = contacts;
+                evaluate();
+                contacts = 0;
+            }
+            if constexpr (Law::hasCohesion) {
+                if (apart == capacity) {
+                    bridges.size = apart;
+                    evaluateApart();
+                    apart = 0;
+                }
+            }
         }
     }
+    b.size = contacts;
     if (b.size > 0) evaluate();
-    closeRow();
+    open.close(force, torque);
+    if constexpr (Law::hasCohesion) {
+        bridges.size = apart;
+        if (bridges.size > 0) evaluateApart();
+        openApart.close(force, torque);
+    }
     return stats;
 }
 
 /// One pair at a time (the wet laws unless batchedWet): a bridged pair that is apart does the
-/// bridge's work only. Batched (pairRowsBatched) it does the contact part's work too, masked
-/// away: with 2 lanes (SSE2) the wet step was slower that way (4.2e6 against 5.0e6
-/// particle-steps/s on the full-size wet flow); with 8 (AVX-512) the batched loop is 1.03x-1.04x
-/// (paired medians of 11 and 21 alternated runs, one thread).
+/// bridge's work only (the law's branch). On the full-size wet flow, one thread, paired medians of
+/// alternated 200-step runs: with 2 lanes (SSE2) the batched loop takes 1 / 0.96 of this one's
+/// time (15 runs); with 8 (AVX-512) it is faster, 1.03x-1.04x when a bridged pair apart did the
+/// contact part's work masked away (11 and 21 runs), and 1.13x more with those pairs in a batch
+/// of their own (15 and 21 runs).
 template <class Law>
 PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
