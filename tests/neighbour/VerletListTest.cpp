@@ -34,6 +34,14 @@ using IdPair = std::pair<GrainId, GrainId>;
 
 IdPair key(GrainId a, GrainId b) { return {std::min(a, b), std::max(a, b)}; }
 
+/// A box periodic in x and y with periods of cellsX and cellsY list cells (0: open).
+Box periodicBox(double cellsX, double cellsY) {
+    Box box;
+    box.periodX = cellsX * cellSize;
+    box.periodY = cellsY * cellSize;
+    return box;
+}
+
 /// n bidisperse grains at random in [0, Lx) x [0, Ly) x [0, Lz), a fraction of them fixed, with
 /// shuffled ids unrelated to the index.
 ParticleArrays randomGrains(int n, double lx, double ly, double lz, double fixedFraction, std::mt19937& rng) {
@@ -53,16 +61,16 @@ ParticleArrays randomGrains(int n, double lx, double ly, double lz, double fixed
     return p;
 }
 
-/// Every pair not both fixed whose nearest-image distance is below R_i + R_j + reach + skin.
-std::set<IdPair> oracle(ParticleArrays const& p, Box const& box) {
+/// Every pair not both fixed whose nearest-image distance is below R_i + R_j + skin, or below
+/// R_i + R_j + reach + skin where a bridge joins it.
+std::set<IdPair> oracle(ParticleArrays const& p, Box const& box, std::set<IdPair> const& bridged = {}) {
     std::set<IdPair> pairs;
     for (Index i = 0; i < p.size(); ++i) {
         for (Index j = i + 1; j < p.size(); ++j) {
             if (p.fixed[static_cast<std::size_t>(i)] != 0 && p.fixed[static_cast<std::size_t>(j)] != 0) continue;
-            double const cutoff = p.radius[i] + p.radius[j] + reach + skin;
-            if (box.minimumImage(p.position.col(i) - p.position.col(j)).norm() < cutoff) {
-                pairs.insert(key(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]));
-            }
+            auto const ids = key(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]);
+            double const cutoff = p.radius[i] + p.radius[j] + skin + (bridged.count(ids) != 0 ? reach : 0.0);
+            if (box.minimumImage(p.position.col(i) - p.position.col(j)).norm() < cutoff) pairs.insert(ids);
         }
     }
     return pairs;
@@ -100,9 +108,7 @@ TEST(VerletList, MatchesTheBruteForceOracleWithPeriodicImages) {
     std::mt19937 rng(20240611);
     for (auto const& c : cases) {
         for (int trial = 0; trial < 3; ++trial) {
-            Box box;
-            box.periodX = c.cellsX * cellSize;
-            box.periodY = c.cellsY * cellSize;
+            Box const box = periodicBox(c.cellsX, c.cellsY);
             double const lx = c.cellsX > 0 ? box.periodX : 6e-3, ly = c.cellsY > 0 ? box.periodY : 7e-3;
             auto p = randomGrains(c.grains, lx, ly, 6e-3, 0.3, rng);
             VerletList list(reach, skin);
@@ -116,18 +122,61 @@ TEST(VerletList, MatchesTheBruteForceOracleWithPeriodicImages) {
     }
 }
 
+TEST(VerletList, BridgedPairsAreListedOutToTheReach) {
+    // Bridges seeded (as from a restart) on every other pair with a gap below 2 (reach + skin):
+    // those within reach + skin are listed, those beyond are not, and so are unbridged pairs
+    // beyond the skin; the bridges reach the listed pairs' states.
+    std::mt19937 rng(20261214);
+    Box const box = periodicBox(6.2, 5.3);
+    auto p = randomGrains(400, box.periodX, box.periodY, 6e-3, 0.2, rng);
+    std::set<IdPair> bridged;
+    ContactArrays seeds;
+    std::size_t shell = 0, beyond = 0;
+    for (Index i = 0; i < p.size(); ++i) {
+        for (Index j = i + 1; j < p.size(); ++j) {
+            if (p.fixed[static_cast<std::size_t>(i)] != 0 && p.fixed[static_cast<std::size_t>(j)] != 0) continue;
+            double const gap = box.minimumImage(p.position.col(i) - p.position.col(j)).norm() - p.radius[i] - p.radius[j];
+            if (gap >= 2 * (reach + skin) || (i + j) % 2 != 0) continue;
+            bridged.insert(key(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]));
+            shell += gap > skin && gap < reach + skin ? 1 : 0;
+            beyond += gap > reach + skin ? 1 : 0;
+        }
+    }
+    seeds.resize(static_cast<Index>(bridged.size()));
+    Index c = 0;
+    for (auto const& [a, b] : bridged) {
+        seeds.ids[static_cast<std::size_t>(c)] = {a, b};
+        seeds.tangentialSpring.col(c).setZero();
+        seeds.bridge[static_cast<std::size_t>(c)] = 1;
+        ++c;
+    }
+    ASSERT_GT(shell, 10u) << "bridged pairs between the skin and reach + skin";
+    ASSERT_GT(beyond, 10u) << "bridged pairs beyond reach + skin";
+    VerletList list(reach, skin);
+    list.seedHistory(seeds);
+    list.build(p, box);
+    auto const expected = oracle(p, box, bridged);
+    EXPECT_EQ(listed(list, p), expected);
+    EXPECT_GT(expected.size(), oracle(p, box).size()) << "the bridges lengthen the list";
+    std::size_t bridges = 0;
+    list.forEachPair([&](Index i, Index j, std::size_t k) {
+        auto const ids = key(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]);
+        EXPECT_EQ(list.states()[k].bridge, bridged.count(ids)) << ids.first << "-" << ids.second;
+        bridges += list.states()[k].bridge;
+    });
+    EXPECT_EQ(bridges, bridged.size() - beyond) << "every bridge within reach + skin carried over";
+}
+
 TEST(VerletList, GrainsAcrossThePeriodicSeamArePaired) {
-    // Two grains on either side of the seam in x and in y: nearest images 0.1 mm apart.
-    Box box;
-    box.periodX = 5 * cellSize;
-    box.periodY = 4 * cellSize;
+    // Two grains on either side of the seam in x and in y: nearest images 0.03 mm apart (within the skin).
+    Box const box = periodicBox(5, 4);
     ParticleArrays p;
     p.resize(3);
     p.id = {7, 3, 5};
     p.radius.setConstant(smallRadius);
     p.position.col(0) << 0.05e-3, 0.05e-3, 1e-3;
-    p.position.col(1) << box.periodX - 0.8e-3, 0.1e-3, 1e-3;
-    p.position.col(2) << 0.1e-3, box.periodY - 0.85e-3, 1e-3;
+    p.position.col(1) << box.periodX - 0.78e-3, 0.1e-3, 1e-3;
+    p.position.col(2) << 0.1e-3, box.periodY - 0.78e-3, 1e-3;
     p.setDensity(2600.0);
     VerletList list(reach, skin);
     list.build(p, box);
@@ -136,9 +185,7 @@ TEST(VerletList, GrainsAcrossThePeriodicSeamArePaired) {
 
 TEST(VerletList, NeedsRebuildExactlyWhenAGrainMovedMoreThanHalfTheSkin) {
     std::mt19937 rng(7);
-    Box box;
-    box.periodX = 4 * cellSize;
-    box.periodY = 4 * cellSize;
+    Box const box = periodicBox(4, 4);
     auto p = randomGrains(80, box.periodX, box.periodY, 5e-3, 0.2, rng);
     VerletList list(reach, skin);
     EXPECT_TRUE(list.needsRebuild(p, box)) << "before the first build";
@@ -219,9 +266,7 @@ void expectStates(VerletList const& list, ParticleArrays const& p, std::set<IdPa
 
 TEST(VerletList, PairStateCarriedOverByGrainIdAcrossRebuildAndReorder) {
     std::mt19937 rng(11);
-    Box box;
-    box.periodX = 5 * cellSize;
-    box.periodY = 4 * cellSize;
+    Box const box = periodicBox(5, 4);
     auto p = randomGrains(200, box.periodX, box.periodY, 5e-3, 0.2, rng);
     VerletList list(reach, skin);
     list.build(p, box);
@@ -255,9 +300,7 @@ TEST(VerletList, SeededHistoryFollowsTheIdsOfEachContact) {
     // A restart gives pairs as (ids[0], ids[1]) with the spring seen from ids[0] (the order
     // activePairs writes: row grain first). The list may hold the pair either way round.
     std::mt19937 rng(5);
-    Box box;
-    box.periodX = 4 * cellSize;
-    box.periodY = 4 * cellSize;
+    Box const box = periodicBox(4, 4);
     auto p = randomGrains(150, box.periodX, box.periodY, 5e-3, 0.2, rng);
     VerletList probe(reach, skin);
     probe.build(p, box);
@@ -310,8 +353,8 @@ TEST(PairLoop, BridgeStateThroughTheListedPair) {
     p.setDensity(2600.0);
     Box box;
     VerletList list(law.reach(), skin);
-    p.position.col(1) << 2 * smallRadius + 0.5 * dRupt, 0, 0;
-    list.build(p, box);  // the pair stays listed at every gap below (all within reach + skin)
+    p.position.col(1) << 2 * smallRadius + 0.5 * skin, 0, 0;
+    list.build(p, box);  // listed, and kept at every gap below: the grains are placed without a build
     ASSERT_EQ(list.pairCount(), 1u);
     auto place = [&](double gap) {
         p.position.col(0).setZero();

@@ -70,14 +70,21 @@ void VerletList::build(ParticleArrays const& p, Box const& box) {
                 auto const j = grains[static_cast<std::size_t>(q)];
                 if (j <= i) continue;
                 if (fixedI && p.fixed[static_cast<std::size_t>(j)] != 0) continue;  // base-base pairs never evaluated
-                double const cutoff = ri + p.radius[j] + reach_ + skin_;
-                if (box.minimumImage(xi - p.position.col(j)).squaredNorm() < cutoff * cutoff) neighbours_.push_back(j);
+                // Within R_i + R_j + skin, or a bridge joins the pair and it is within reach more.
+                double const near = ri + p.radius[j] + skin_, far = near + reach_;
+                double const d2 = box.minimumImage(xi - p.position.col(j)).squaredNorm();
+                bool listed = d2 < near * near;
+                if (!listed && d2 < far * far && !seeded_.empty()) {
+                    auto const it = seeded_.find(PairKey(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]));
+                    listed = it != seeded_.end() && it->second.bridge != 0;
+                }
+                if (listed) neighbours_.push_back(j);
             }
         }
         offsets_[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(neighbours_.size());
     }
 
-    // Partners of each row in increasing index, so the list depends only on the positions.
+    // Partners of each row in increasing index, so the list depends only on the positions and bridges.
     states_.resize(neighbours_.size());
     for (Index i = 0; i < n; ++i) {
         auto const b = neighbours_.begin() + offsets_[static_cast<std::size_t>(i)];

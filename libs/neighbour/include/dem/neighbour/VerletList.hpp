@@ -1,8 +1,11 @@
 #pragma once
 /// \file VerletList.hpp
 /// A half Verlet list with a skin, in compressed rows: grain i's partners j > i (by index) within
-/// R_i + R_j + reach + skin, where reach is how far beyond contact the law acts (d_rupt of a live
-/// bridge). Pairs of two fixed grains are never listed. It is rebuilt when the largest displacement
+/// R_i + R_j + skin, and those joined by a bridge within R_i + R_j + reach + skin, where reach is
+/// how far beyond contact the law acts (d_rupt of a live bridge). A bridge forms only at contact,
+/// which a pair beyond R_i + R_j + skin cannot reach before the next build; leaving out the
+/// unbridged pairs between the two distances cut the wet flow's list by a sixth (4.71 to 3.95
+/// pairs per grain). Pairs of two fixed grains are never listed. It is rebuilt when the largest displacement
 /// since the last build exceeds half the skin. Each listed pair carries its contact::PairState; on a
 /// rebuild the state of every active pair is carried over by the pair's grain ids, so history
 /// survives rebuilds and reordering. A listed pair's tangential spring is seen from its row grain
@@ -87,7 +90,7 @@ public:
     double reach() const { return reach_; }
     double skin() const { return skin_; }
 
-    /// Rebuild from the current positions, carrying over the state of active pairs.
+    /// Rebuild from the current positions and bridges, carrying over the state of active pairs.
     void build(ParticleArrays const& p, Box const& box);
 
     /// Sort the grains in space (by cell, then by id: a function of the positions and ids only),
