@@ -359,7 +359,10 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
                 apart += static_cast<int>(interacts & !inContact);
             }
             // No longer interacting, with a spring or bridge left: released (rare, so predicted).
-            if ((!interacts) & states[k].active()) Law::release(states[k]);
+            // One test of one number: tested apart, whether a pair was active (a third of the
+            // listed pairs, at random) was a branch mispredicted about once per contact.
+            unsigned const held = static_cast<unsigned>(states[k].bridge | states[k].contact);
+            if ((held & static_cast<unsigned>(!interacts)) != 0) [[unlikely]] Law::release(states[k]);
             if (contacts == capacity) {
                 b.size = contacts;
                 evaluate();
