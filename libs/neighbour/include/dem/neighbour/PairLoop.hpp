@@ -321,6 +321,9 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     };
 
     [[maybe_unused]] double const reach = law.reach();
+    // A copy the batches' stores cannot alias: through the reference, the compiler reloaded the
+    // periods and flags at every listed pair.
+    NearestImage const periods = image;
     // The batches' sizes, kept in registers during the scan (through memory, each pair's write
     // would wait for the last pair's size to come back from its store).
     int contacts = 0;
@@ -334,7 +337,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             // it. Which pairs interact is as good as random, so a branch on it would be
             // mispredicted about once per contact.
             Index const j = partners[k];
-            Separation const d = separation(x, j, xi, yi, zi, image);
+            Separation const d = separation(x, j, xi, yi, zi, periods);
             double const touching = ri + radius[j];
             double const range = interactionRange<Law>(states[k], touching, reach);
             bool const interacts = d.squared <= range * range;
