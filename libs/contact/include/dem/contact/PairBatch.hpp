@@ -15,8 +15,8 @@
 namespace dem::contact {
 
 /// What the pair loop's scan of the list writes of each pair it keeps: the list entry, the two
-/// grains, r_ij and |r_ij|^2. The first part of either batch, so the scan writes a pair to one
-/// or the other through one pointer, without a branch.
+/// grains, r_ij and |r_ij|^2: the first part of either batch (a wet law's scan writes each pair
+/// at the end of both, without a branch, and advances the one it belongs to).
 struct PairCandidates {
     static constexpr int capacity = 64;  ///< a whole number of lanes::width
     int size = 0;

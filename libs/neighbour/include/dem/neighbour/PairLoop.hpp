@@ -131,15 +131,15 @@ struct OpenRow {
 /// gathered without a branch on the test (each pair is written at a batch's end, which only an
 /// interacting pair advances: 1.04x, paired median of 15 alternated runs on the full-size dry
 /// flow). Pairs in contact go to a contact::PairBatch; a wet law's bridged pairs that are apart go
-/// to a contact::BridgeBatch (the batch is picked through a pointer, again without a branch): their
+/// to a contact::BridgeBatch (each pair is written at both batches' ends, again without a branch): their
 /// force is normal only, so they skip the rotations, the spring and the torques. The rest of a pair
 /// (radii, velocities, history) is gathered when its batch is evaluated. A full batch is evaluated
 /// in loops over its pairs: geometry and kinematics, then the law (ContactLaw::evaluate or
 /// evaluateApart), both without branches, so the compiler vectorises them and the processor
 /// overlaps many pairs' square roots and divisions (one pair at a time, each pair's long chain of
 /// dependent operations was the cost: in a flow nearly every contact slides). The forces are then
-/// added in list order, row by row; with two batches a grain's sums come in another order than in
-/// one plain pass (the same to round-off), still fixed by the list alone.
+/// added in list order, row by row; with a wet law's two batches a grain's sums come in another
+/// order than in one plain pass (the same to round-off), still fixed by the list and its states.
 template <class Law>
 PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
