@@ -102,29 +102,6 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
     return true;
 }
 
-/// The sums of force and torque on the grain of one row, added to its grain when the row closes.
-struct OpenRow {
-    Index row = -1;
-    double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-
-    void close(double* force, double* torque) const {
-        if (row < 0) return;
-        force[3 * row] += fx;
-        force[3 * row + 1] += fy;
-        force[3 * row + 2] += fz;
-        torque[3 * row] += tx;
-        torque[3 * row + 1] += ty;
-        torque[3 * row + 2] += tz;
-    }
-    /// Make row i the open one (closing the one before).
-    void moveTo(Index i, double* force, double* torque) {
-        if (i == row) return;
-        close(force, torque);
-        *this = OpenRow{};
-        row = i;
-    }
-};
-
 /// Batched (the dry law; the wet laws where batchedWet): the listed pairs are tested in list order
 /// (no square root: apart is d^2 > (R_i + R_j)^2, or beyond R_i + R_j + d_rupt for a bridged pair;
 /// those that no longer interact are released), and the interacting ones are
@@ -138,8 +115,11 @@ struct OpenRow {
 /// evaluateApart), both without branches, so the compiler vectorises them and the processor
 /// overlaps many pairs' square roots and divisions (one pair at a time, each pair's long chain of
 /// dependent operations was the cost: in a flow nearly every contact slides). The forces are then
-/// added in list order, row by row; with a wet law's two batches a grain's sums come in another
-/// order than in one plain pass (the same to round-off), still fixed by the list and its states.
+/// added in list order, each straight to both grains: a running sum per row, added at the row's
+/// end as one plain pass does, needed a branch at every row change, at random (dry 1.13x, wet
+/// 1.15x without it, paired medians of 11 alternated 1,000-step runs). A grain's sums thus come in
+/// another order than in one plain pass (the same to round-off), still fixed by the list and its
+/// states.
 template <class Law>
 PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
@@ -159,7 +139,6 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     using lanes::store;
 
     contact::PairBatch b;
-    OpenRow open;  // the row whose sums are open (contacts)
     // Where the force on j of a pair goes: p.force, or the spill of rows of a later thread.
     auto forceOn = [&](Index j) { return j < directEnd ? force + 3 * j : spillForce + 3 * (j - directEnd); };
     auto torqueOn = [&](Index j) { return j < directEnd ? torque + 3 * j : spillTorque + 3 * (j - directEnd); };
@@ -240,19 +219,18 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
             auto const k = b.slot[m];
-            open.moveTo(i, force, torque);
             double const nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
             double const fn = b.normalForce[m], ftx = b.fx[m], fty = b.fy[m], ftz = b.fz[m];
             double const fx = fn * nx + ftx, fy = fn * ny + fty, fz = fn * nz + ftz;
             // tau_i = -a_i n x f_t, tau_j = -a_j n x f_t
             double const cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
-            open.fx += fx;
-            open.fy += fy;
-            open.fz += fz;
             double const ai = b.armI[m], aj = b.armJ[m];
-            open.tx -= ai * cx;
-            open.ty -= ai * cy;
-            open.tz -= ai * cz;
+            force[3 * i] += fx;
+            force[3 * i + 1] += fy;
+            force[3 * i + 2] += fz;
+            torque[3 * i] -= ai * cx;
+            torque[3 * i + 1] -= ai * cy;
+            torque[3 * i + 2] -= ai * cz;
             double* const fj = forceOn(j);
             double* const tj = torqueOn(j);
             fj[0] -= fx;
@@ -275,9 +253,8 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         b.size = 0;
     };
 
-    // Wet laws: the bridged pairs apart, and the row whose sums of their forces are open.
+    // Wet laws: the bridged pairs apart.
     [[maybe_unused]] contact::BridgeBatch bridges;
-    [[maybe_unused]] OpenRow openApart;
     [[maybe_unused]] auto evaluateApart = [&] {
         if constexpr (Law::hasCohesion) {
             auto& c = bridges;
@@ -299,12 +276,11 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             for (int m = 0; m < n; ++m) {
                 Index const i = c.row[m], j = c.partner[m];
                 auto const k = c.slot[m];
-                openApart.moveTo(i, force, torque);
                 double const fn = c.normalForce[m];
                 double const fx = fn * c.nx[m], fy = fn * c.ny[m], fz = fn * c.nz[m];
-                openApart.fx += fx;
-                openApart.fy += fy;
-                openApart.fz += fz;
+                force[3 * i] += fx;
+                force[3 * i + 1] += fy;
+                force[3 * i + 2] += fz;
                 double* const fj = forceOn(j);
                 fj[0] -= fx;
                 fj[1] -= fy;
@@ -382,11 +358,9 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     }
     b.size = contacts;
     if (b.size > 0) evaluate();
-    open.close(force, torque);
     if constexpr (Law::hasCohesion) {
         bridges.size = apart;
         if (bridges.size > 0) evaluateApart();
-        openApart.close(force, torque);
     }
     return stats;
 }
