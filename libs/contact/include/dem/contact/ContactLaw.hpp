@@ -55,9 +55,9 @@ struct ContactLaw {
     /// The forces of a batch of interacting pairs (the batched pair loop), updating their
     /// springs, contact flags and (wet) bridge flags in the batch: for each pair what operator()
     /// gives. One loop without branches, lanes::width pairs at a time, over the batch padded to
-    /// whole lanes (PairBatch::pad). The batch holds the pairs in contact (g <= 0) and, for a wet
-    /// law, may hold bridged pairs apart, whose contact part is masked away (the pair loop gives
-    /// those to evaluateApart).
+    /// whole lanes (PairBatch::pad). The pair loop gives it the pairs in contact (g <= 0) and a wet
+    /// law's bridged pairs apart to evaluateApart; a bridged pair apart in this batch would still
+    /// get operator()'s force (its contact part masked away).
     void evaluate(PairBatch& b, double dt) const {
         using lanes::Real;
         int const n = b.size;  // read once: the stores below may alias it, as far as the compiler knows

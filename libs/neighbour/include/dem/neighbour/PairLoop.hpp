@@ -142,6 +142,16 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     // Where the force on j of a pair goes: p.force, or the spill of rows of a later thread.
     auto forceOn = [&](Index j) { return j < directEnd ? force + 3 * j : spillForce + 3 * (j - directEnd); };
     auto torqueOn = [&](Index j) { return j < directEnd ? torque + 3 * j : spillTorque + 3 * (j - directEnd); };
+    // F on row grain i, -F on its partner j.
+    auto addForce = [&](Index i, Index j, double fx, double fy, double fz) {
+        force[3 * i] += fx;
+        force[3 * i + 1] += fy;
+        force[3 * i + 2] += fz;
+        double* const fj = forceOn(j);
+        fj[0] -= fx;
+        fj[1] -= fy;
+        fj[2] -= fz;
+    };
     // What either batch gathers of its pair m (grains i, j): radii, v_i - v_j and (wet laws) the
     // bridge's constants.
     auto gatherRadiiAndVelocity = [&](auto& t, int m, Index i, Index j) {
@@ -225,17 +235,11 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             // tau_i = -a_i n x f_t, tau_j = -a_j n x f_t
             double const cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
             double const ai = b.armI[m], aj = b.armJ[m];
-            force[3 * i] += fx;
-            force[3 * i + 1] += fy;
-            force[3 * i + 2] += fz;
+            addForce(i, j, fx, fy, fz);
             torque[3 * i] -= ai * cx;
             torque[3 * i + 1] -= ai * cy;
             torque[3 * i + 2] -= ai * cz;
-            double* const fj = forceOn(j);
             double* const tj = torqueOn(j);
-            fj[0] -= fx;
-            fj[1] -= fy;
-            fj[2] -= fz;
             tj[0] -= aj * cx;
             tj[1] -= aj * cy;
             tj[2] -= aj * cz;
@@ -277,14 +281,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
                 Index const i = c.row[m], j = c.partner[m];
                 auto const k = c.slot[m];
                 double const fn = c.normalForce[m];
-                double const fx = fn * c.nx[m], fy = fn * c.ny[m], fz = fn * c.nz[m];
-                force[3 * i] += fx;
-                force[3 * i + 1] += fy;
-                force[3 * i + 2] += fz;
-                double* const fj = forceOn(j);
-                fj[0] -= fx;
-                fj[1] -= fy;
-                fj[2] -= fz;
+                addForce(i, j, fn * c.nx[m], fn * c.ny[m], fn * c.nz[m]);
                 // Apart: no spring (physics.md 3), and the bridge holds or broke.
                 auto& state = states[k];
                 state.tangentialSpring.setZero();
