@@ -19,6 +19,7 @@ struct LatticeSpec {
     double spin = 50.0;    ///< each spin component within +-spin/2 [rad/s]
     GrainId firstId = 1000;
     GrainId idStep = -2;
+    double smallFraction = 0.0;  ///< grains of radius 0.05 mm instead, at random: rows with few or no pairs
 };
 
 inline void latticeScene(ParticleArrays& p, Box& box, LatticeSpec const& s = {}) {
@@ -35,6 +36,7 @@ inline void latticeScene(ParticleArrays& p, Box& box, LatticeSpec const& s = {})
                 p.position.col(i) = Eigen::Vector3d((x + 0.5 + s.jitter * u(rng)) * spacing, (y + 0.5 + s.jitter * u(rng)) * spacing,
                                                     (z + 0.5 + s.jitter * u(rng)) * spacing);
                 p.radius[i] = 0.55e-3 + 0.1e-3 * u(rng);
+                if (s.smallFraction > 0.0 && u(rng) < s.smallFraction) p.radius[i] = 0.05e-3;
                 p.fixed[static_cast<std::size_t>(i)] = z == 0 ? 1 : 0;
                 p.id[static_cast<std::size_t>(i)] = s.firstId + s.idStep * static_cast<GrainId>(i);
                 if (z > 0) {

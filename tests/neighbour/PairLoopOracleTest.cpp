@@ -38,7 +38,7 @@ Law paperLaw() {
 }
 
 /// Smaller and faster than the threads test's lattice: some contacts slide.
-void makeScene(ParticleArrays& p, Box& box, unsigned seed) {
+void makeScene(ParticleArrays& p, Box& box, unsigned seed, double smallFraction) {
     test::LatticeSpec spec;
     spec.nx = spec.ny = 8;
     spec.nz = 6;
@@ -48,6 +48,7 @@ void makeScene(ParticleArrays& p, Box& box, unsigned seed) {
     spec.spin = 200.0;
     spec.firstId = 1;
     spec.idStep = 1;
+    spec.smallFraction = smallFraction;
     test::latticeScene(p, box, spec);
 }
 
@@ -89,16 +90,25 @@ struct Oracle {
 enum class Loop { chosen, batched, onePass };
 
 template <class Law>
-void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop loop = Loop::chosen) {
+void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop loop = Loop::chosen, double smallFraction = 0.0) {
     ParticleArrays loopGrains, oracleGrains;
     Box box;
-    makeScene(loopGrains, box, seed);
+    makeScene(loopGrains, box, seed, smallFraction);
     oracleGrains = loopGrains;
     Law const law = paperLaw<Law>();
     neighbour::VerletList list(law.reach(), 0.3e-3);
     list.setThreads(threads);  // row blocks, each thread's forces on later rows through its spill
     list.build(loopGrains, box);
     ASSERT_EQ(list.threadCount(), threads);
+    if (smallFraction > 0.0) {
+        // The scan's lanes take 8 listed pairs at a time; where their rows are 8 grains or more
+        // apart, it gathers the row grains instead of picking them from a few in a row: both ways are run.
+        auto const& rows = list.rows();
+        int spread = 0;
+        for (std::size_t k = 0; k + 8 <= rows.size(); k += 8) spread += rows[k + 7] - rows[k] >= 8 ? 1 : 0;
+        ASSERT_GT(spread, 5);
+        ASSERT_LT(spread, static_cast<int>(rows.size() / 8));
+    }
     std::vector<typename Law::PairConstants> constants(list.pairCount());
     neighbour::fillPairConstants(law, list, loopGrains, constants, 0, loopGrains.size());
     Oracle<Law> oracle{law, {}};
@@ -175,6 +185,12 @@ TEST(PairLoopOracle, WetLoopBatchedWithoutConstantsMatchesOnePairAtATime) {
 }
 TEST(PairLoopOracle, CapillaryLoopBatchedMatchesOnePairAtATime) { compareWithOracle<contact::CapillaryContact>(true, 11, 1, Loop::batched); }
 TEST(PairLoopOracle, WetLoopOnePairAtATimeMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 12, 1, Loop::onePass); }
+TEST(PairLoopOracle, DryLoopOnASparseSceneMatchesOnePairAtATime) {
+    compareWithOracle<contact::DryContact>(false, 13, 1, Loop::chosen, 0.5);
+}
+TEST(PairLoopOracle, WetLoopOnASparseSceneMatchesOnePairAtATime) {
+    compareWithOracle<contact::WetContact>(true, 14, 1, Loop::batched, 0.5);
+}
 TEST(PairLoopOracle, DryBatchedLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::DryContact>(false, 7, 3); }
 TEST(PairLoopOracle, WetLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 8, 3); }
 

@@ -86,10 +86,13 @@ void VerletList::build(ParticleArrays const& p, Box const& box) {
 
     // Partners of each row in increasing index, so the list depends only on the positions and bridges.
     states_.resize(neighbours_.size());
+    rows_.resize(neighbours_.size());
     for (Index i = 0; i < n; ++i) {
         auto const b = neighbours_.begin() + offsets_[static_cast<std::size_t>(i)];
         auto const e = neighbours_.begin() + offsets_[static_cast<std::size_t>(i) + 1];
         std::sort(b, e);
+        std::fill(rows_.begin() + offsets_[static_cast<std::size_t>(i)], rows_.begin() + offsets_[static_cast<std::size_t>(i) + 1],
+                  static_cast<std::int32_t>(i));
     }
     if (!seeded_.empty()) {
         for (Index i = 0; i < n; ++i) {
@@ -185,7 +188,7 @@ bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
 std::size_t VerletList::workspaceBytes() const {
     std::size_t spill = 0;
     for (auto const& b : blocks_) spill += (b.spillForce.capacity() + b.spillTorque.capacity()) * sizeof(double);
-    return static_cast<std::size_t>(referencePosition_.size()) * sizeof(double) + builtIds_.capacity() * sizeof(GrainId) +
+    return rows_.capacity() * sizeof(std::int32_t) + static_cast<std::size_t>(referencePosition_.size()) * sizeof(double) + builtIds_.capacity() * sizeof(GrainId) +
            cells_.bytes() + spill;
 }
 

@@ -21,6 +21,15 @@
 #include <omp.h>
 #endif
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+
+#include <cstddef>
+#include <limits>
+/// The batched loop's scan takes 8 listed pairs at a time (gathers, masks, compressed stores).
+#define DEM_PAIR_SCAN_AVX512 1
+#endif
+
 namespace dem::neighbour {
 
 /// Per-pair forces of one evaluation, kept only when an output asks for them (a write step).
@@ -102,7 +111,150 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
     return true;
 }
 
+#ifdef DEM_PAIR_SCAN_AVX512
+/// The batched loop's scan with AVX-512, 8 listed pairs at a time across rows (VerletList::rows):
+/// the same tests as the scalar scan (pairRowsBatched) on the same numbers, each batch's pairs
+/// compressed into its end by a mask instead of written one by one at both ends (a wet law's scan
+/// wrote 14 numbers per listed pair, a dry law's 7; here 14 or 7 stores per 8 pairs). The partners'
+/// positions and radii are gathered; the row grains' are picked by permutes from plain loads, and
+/// the pairs' flags from their states' four 32-byte records in a row (gathered, the flags alone
+/// took a third of the scan). A batch is evaluated once it has no room for 8 more pairs, so the
+/// batches are cut at other places than by the scalar scan, which changes only the order in which
+/// a grain's sums take its contacts' and its bridges' forces. With the scalar scan cut at the same
+/// places, 50,000 wet steps (two threads) and 25,000 dry ones give identical time folders. On the
+/// full-size flows, one thread: wet 1.17x, dry 0.95x-1.07x (paired medians of 11 alternated
+/// 1,000-step runs, noisy host).
+template <class Law, class Evaluate, class EvaluateApart>
+void scanLanes(VerletList& list, double const* x, double const* radius, Index grains, NearestImage const& periods,
+               double reach, Index rowBegin, Index rowEnd, contact::PairBatch& b, contact::BridgeBatch& bridges, int& contacts,
+               int& apart, Evaluate&& evaluate, EvaluateApart&& evaluateApart) {
+    using contact::PairState;
+    // The bridge and contact flags of a pair share one 8-byte word of its state, gathered as one.
+    static_assert(sizeof(PairState) % 8 == 0 && offsetof(PairState, bridge) / 8 == offsetof(PairState, contact) / 8);
+    constexpr int wordsPerState = static_cast<int>(sizeof(PairState) / 8);
+    constexpr int flagWord = static_cast<int>(offsetof(PairState, bridge) / 8);
+    constexpr long long bridgeBits = 0xffLL << (8 * (offsetof(PairState, bridge) % 8));
+    constexpr long long contactBits = 0xffLL << (8 * (offsetof(PairState, contact) % 8));
+    constexpr int capacity = contact::PairCandidates::capacity;
+    auto* const states = list.states().data();
+    auto const* const partners = list.neighbours().data();
+    auto const* const rowOf = list.rows().data();
+    std::int32_t const kBegin = list.offsets()[static_cast<std::size_t>(rowBegin)];
+    std::int32_t const kEnd = list.offsets()[static_cast<std::size_t>(rowEnd)];
+    double const inf = std::numeric_limits<double>::infinity();
+    // Not periodic: a half period of infinity, which no separation exceeds.
+    __m512d const halfX = _mm512_set1_pd(periods.px ? periods.halfX : inf);
+    __m512d const halfY = _mm512_set1_pd(periods.py ? periods.halfY : inf);
+    __m512d const minusHalfX = _mm512_set1_pd(periods.px ? -periods.halfX : -inf);
+    __m512d const minusHalfY = _mm512_set1_pd(periods.py ? -periods.halfY : -inf);
+    __m512d const periodX = _mm512_set1_pd(periods.periodX), periodY = _mm512_set1_pd(periods.periodY);
+    [[maybe_unused]] __m512d const reachLanes = _mm512_set1_pd(reach);
+    __m512d const zero = _mm512_setzero_pd();
+    __m256i const iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    auto const put = [](contact::PairCandidates& t, int at, __mmask8 m, __m256i slot, __m256i i, __m256i j, __m512d dx,
+                        __m512d dy, __m512d dz, __m512d d2) {
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.slot + at), _mm256_maskz_compress_epi32(m, slot));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.row + at), _mm256_maskz_compress_epi32(m, i));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.partner + at), _mm256_maskz_compress_epi32(m, j));
+        _mm512_storeu_pd(t.dx + at, _mm512_maskz_compress_pd(m, dx));
+        _mm512_storeu_pd(t.dy + at, _mm512_maskz_compress_pd(m, dy));
+        _mm512_storeu_pd(t.dz + at, _mm512_maskz_compress_pd(m, dz));
+        _mm512_storeu_pd(t.distance2 + at, _mm512_maskz_compress_pd(m, d2));
+    };
+    for (std::int32_t k0 = kBegin; k0 < kEnd; k0 += 8) {
+        auto const valid = static_cast<__mmask8>(kEnd - k0 >= 8 ? 0xff : (1u << (kEnd - k0)) - 1u);
+        __m256i const slot = _mm256_add_epi32(_mm256_set1_epi32(k0), iota);
+        __m256i const j = _mm256_maskz_loadu_epi32(valid, partners + k0);
+        __m256i const i = _mm256_maskz_loadu_epi32(valid, rowOf + k0);
+        __m256i const j3 = _mm256_add_epi32(j, _mm256_add_epi32(j, j));
+        // The row grains' positions and radii. The 8 pairs' rows are a few grains in a row (3.95
+        // pairs per row): within 8 of the first, they are picked from 3 and 1 plain loads by
+        // permutes; otherwise gathered.
+        __m512d xi, yi, zi, ri;
+        std::int32_t const r0 = rowOf[k0];
+        if (rowOf[k0 + 7 - __builtin_clz(valid) + 24] - r0 < 8 && r0 + 8 <= grains) [[likely]] {
+            double const* const w = x + 3 * static_cast<std::ptrdiff_t>(r0);
+            __m512d const a0 = _mm512_loadu_pd(w), a1 = _mm512_loadu_pd(w + 8), a2 = _mm512_loadu_pd(w + 16);
+            __m256i const local = _mm256_sub_epi32(i, _mm256_set1_epi32(r0));
+            __m512i const l3 = _mm512_cvtepi32_epi64(_mm256_add_epi32(local, _mm256_add_epi32(local, local)));
+            // Entry idx (0 .. 23) of the 24 doubles x[3 r0 ..): from a0, a1 below 16, from a2 above.
+            auto const pick = [&](__m512i idx) {
+                return _mm512_mask_blend_pd(_mm512_cmpge_epi64_mask(idx, _mm512_set1_epi64(16)), _mm512_permutex2var_pd(a0, idx, a1),
+                                            _mm512_permutexvar_pd(idx, a2));
+            };
+            xi = pick(l3);
+            yi = pick(_mm512_add_epi64(l3, _mm512_set1_epi64(1)));
+            zi = pick(_mm512_add_epi64(l3, _mm512_set1_epi64(2)));
+            ri = _mm512_permutexvar_pd(_mm512_cvtepi32_epi64(local), _mm512_loadu_pd(radius + r0));
+        } else {
+            __m256i const i3 = _mm256_add_epi32(i, _mm256_add_epi32(i, i));
+            xi = _mm512_mask_i32gather_pd(zero, valid, i3, x, 8);
+            yi = _mm512_mask_i32gather_pd(zero, valid, i3, x + 1, 8);
+            zi = _mm512_mask_i32gather_pd(zero, valid, i3, x + 2, 8);
+            ri = _mm512_mask_i32gather_pd(zero, valid, i, radius, 8);
+        }
+        // r_ij = r_i - r_j, nearest image (NearestImage::apply: at most one period off).
+        __m512d dx = _mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, valid, j3, x, 8));
+        __m512d dy = _mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, valid, j3, x + 1, 8));
+        __m512d const dz = _mm512_sub_pd(zi, _mm512_mask_i32gather_pd(zero, valid, j3, x + 2, 8));
+        {
+            __mmask8 const over = _mm512_cmp_pd_mask(dx, halfX, _CMP_GT_OQ), under = _mm512_cmp_pd_mask(dx, minusHalfX, _CMP_LT_OQ);
+            dx = _mm512_mask_add_pd(_mm512_mask_sub_pd(dx, over, dx, periodX), under, dx, periodX);
+        }
+        {
+            __mmask8 const over = _mm512_cmp_pd_mask(dy, halfY, _CMP_GT_OQ), under = _mm512_cmp_pd_mask(dy, minusHalfY, _CMP_LT_OQ);
+            dy = _mm512_mask_add_pd(_mm512_mask_sub_pd(dy, over, dy, periodY), under, dy, periodY);
+        }
+        // |r_ij|^2 as the scalar scan's dx * dx + dy * dy + dz * dz.
+        __m512d const d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)));
+        __m512d const touching = _mm512_add_pd(ri, _mm512_mask_i32gather_pd(zero, valid, j, radius, 8));
+        __m512i flags;
+        if (valid == 0xff) {
+            // The 8 states are 32 words in a row: 4 loads and two permutes instead of a gather.
+            static_assert(wordsPerState == 4);
+            auto const* const words = reinterpret_cast<long long const*>(states + k0);
+            __m512i const a0 = _mm512_loadu_si512(words), a1 = _mm512_loadu_si512(words + 8);
+            __m512i const a2 = _mm512_loadu_si512(words + 16), a3 = _mm512_loadu_si512(words + 24);
+            __m512i const pick = _mm512_setr_epi64(flagWord, 4 + flagWord, 8 + flagWord, 12 + flagWord, flagWord, 4 + flagWord,
+                                                   8 + flagWord, 12 + flagWord);
+            flags = _mm512_mask_blend_epi64(0xf0, _mm512_permutex2var_epi64(a0, pick, a1), _mm512_permutex2var_epi64(a2, pick, a3));
+        } else {
+            __m256i const word =
+                _mm256_add_epi32(_mm256_mullo_epi32(slot, _mm256_set1_epi32(wordsPerState)), _mm256_set1_epi32(flagWord));
+            flags = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), valid, word, states, 8);
+        }
+        __m512d range = touching;
+        if constexpr (Law::hasCohesion) {
+            range = _mm512_mask_add_pd(touching, _mm512_test_epi64_mask(flags, _mm512_set1_epi64(bridgeBits)), touching, reachLanes);
+        }
+        __mmask8 const interacts = valid & _mm512_cmp_pd_mask(d2, _mm512_mul_pd(range, range), _CMP_LE_OQ);
+        __mmask8 inContact = interacts;
+        if constexpr (Law::hasCohesion) inContact = interacts & _mm512_cmp_pd_mask(d2, _mm512_mul_pd(touching, touching), _CMP_LE_OQ);
+        // No longer interacting, with a spring or bridge left: released (rare).
+        unsigned released = _mm512_mask_test_epi64_mask(valid & static_cast<__mmask8>(~interacts), flags,
+                                                        _mm512_set1_epi64(bridgeBits | contactBits));
+        while (released != 0) [[unlikely]] {
+            Law::release(states[k0 + __builtin_ctz(released)]);
+            released &= released - 1;
+        }
+        // The chosen lanes at a batch's end; the batch evaluated once it has no room for 8 more.
+        auto const append = [&](contact::PairCandidates& t, int& size, __mmask8 m, auto&& evaluateBatch) {
+            put(t, size, m, slot, i, j, dx, dy, dz, d2);
+            size += __builtin_popcount(m);
+            if (size > capacity - 8) {
+                t.size = size;
+                evaluateBatch();
+                size = 0;
+            }
+        };
+        append(b, contacts, inContact, evaluate);
+        if constexpr (Law::hasCohesion) append(bridges, apart, static_cast<__mmask8>(interacts & ~inContact), evaluateApart);
+    }
+}
+#endif
+
 /// Batched (the dry law; the wet laws where batchedWet): the listed pairs are tested in list order
+/// (with AVX-512 8 at a time, scanLanes; else one by one, below)
 /// (no square root: apart is d^2 > (R_i + R_j)^2, or beyond R_i + R_j + d_rupt for a bridged pair;
 /// those that no longer interact are released), and the interacting ones are
 /// gathered without a branch on the test (each pair is written at a batch's end, which only an
@@ -123,10 +275,10 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
 template <class Law>
 PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
-    constexpr int capacity = contact::PairCandidates::capacity;
+    [[maybe_unused]] constexpr int capacity = contact::PairCandidates::capacity;
     PairLoopStatistics stats;
-    auto const* const offsets = list.offsets().data();
-    auto const* const partners = list.neighbours().data();
+    [[maybe_unused]] auto const* const offsets = list.offsets().data();
+    [[maybe_unused]] auto const* const partners = list.neighbours().data();
     auto* const states = list.states().data();
     double const* const x = p.position.data();
     double const* const radius = p.radius.data();
@@ -301,6 +453,9 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     // would wait for the last pair's size to come back from its store).
     int contacts = 0;
     [[maybe_unused]] int apart = 0;
+#ifdef DEM_PAIR_SCAN_AVX512
+    scanLanes<Law>(list, x, radius, p.size(), periods, reach, rowBegin, rowEnd, b, bridges, contacts, apart, evaluate, evaluateApart);
+#else
     for (Index i = rowBegin; i < rowEnd; ++i) {
         auto const begin = offsets[i], end = offsets[i + 1];
         double const xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
@@ -353,6 +508,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             }
         }
     }
+#endif
     b.size = contacts;
     if (b.size > 0) evaluate();
     if constexpr (Law::hasCohesion) {

@@ -114,6 +114,9 @@ public:
     /// Row i: partners neighbours()[offsets()[i] .. offsets()[i+1]), states() alongside.
     std::vector<std::int32_t> const& offsets() const { return offsets_; }
     std::vector<std::int32_t> const& neighbours() const { return neighbours_; }
+    /// The row grain i of each listed pair, alongside neighbours(): for the pair loop's scan,
+    /// which takes the pairs lanes at a time across rows (AVX-512).
+    std::vector<std::int32_t> const& rows() const { return rows_; }
     std::vector<contact::PairState>& states() { return states_; }
     std::vector<contact::PairState> const& states() const { return states_; }
     std::size_t pairCount() const { return neighbours_.size(); }
@@ -131,7 +134,8 @@ public:
     }
     long long buildCount() const { return builds_; }
 
-    /// Bytes held besides the rows and states (reference positions, ids, cells), for the benchmarks.
+    /// Bytes held besides the offsets, partners and states (each pair's row, reference positions,
+    /// ids, cells), for the benchmarks.
     std::size_t workspaceBytes() const;
 
     /// Counts of pairs in contact and joined by a bridge, from the states.
@@ -144,6 +148,7 @@ private:
     CellList cells_;
     std::vector<std::int32_t> offsets_;
     std::vector<std::int32_t> neighbours_;
+    std::vector<std::int32_t> rows_;
     std::vector<contact::PairState> states_;
     Eigen::Matrix3Xd referencePosition_;
     std::vector<GrainId> builtIds_;  // ids at the last build, for carrying state over
