@@ -38,9 +38,16 @@ inline Real sqrt(Real a) {
 }
 inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
 inline Real max(Real a, Real b) { return a > b ? a : b; }
+/// Whether any lane of a mask is true.
+inline bool any(Mask m) {
+    long long bits = 0;
+    for (int l = 0; l < width; ++l) bits |= m[l];
+    return bits != 0;
+}
 
 inline double sqrt(double a) { return std::sqrt(a); }
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline double max(double a, double b) { return a > b ? a : b; }
+inline bool any(bool m) { return m; }
 
 }  // namespace dem::lanes

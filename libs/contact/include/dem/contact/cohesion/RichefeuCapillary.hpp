@@ -52,8 +52,10 @@ struct RichefeuCapillary {
     }
     double operator()(double gap, double radiusI, double radiusJ) const { return (*this)(gap, constants(radiusI, radiusJ)); }
     /// The same on lanes of pairs (the batched pair loop): the exponential only in the lanes
-    /// apart (in contact it is exp(-0) = 1), so each lane has operator()'s bits.
+    /// apart (in contact it is exp(-0) = 1), so each lane has operator()'s bits. Lanes all in
+    /// contact (every lane of the loop's contact batch) skip the lane-by-lane test.
     lanes::Real operator()(lanes::Real gap, lanes::Real pull, lanes::Real inverseDecay) const {
+        if (!lanes::any(gap > 0.0)) return -pull;
         lanes::Real decay;
         for (int l = 0; l < lanes::width; ++l) decay[l] = gap[l] > 0.0 ? std::exp(-gap[l] * inverseDecay[l]) : 1.0;
         return -pull * decay;
