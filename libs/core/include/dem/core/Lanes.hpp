@@ -38,6 +38,43 @@ inline Real sqrt(Real a) {
 }
 inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
 inline Real max(Real a, Real b) { return a > b ? a : b; }
+/// e^x lane by lane, within an ulp of std::exp (tests/core/LanesTest.cpp): x = n ln 2 + r with
+/// n an integer and |r| <= ln 2 / 2 (ln 2 in two parts, the first exact in n ln 2, after Cody and
+/// Waite), e^r by its Taylor series to r^13 (the rest below 5e-18 of e^r), times 2^n written into
+/// the exponent's bits. One chain of multiply-adds for all lanes, where a call of std::exp per lane
+/// was the bridges' largest cost. Below -708 it gives 0 (e^x < 3.4e-308), above 709.78 +inf.
+/// The multiply-adds may be fused or not (the target's choice): within an ulp either way.
+inline Real exp(Real x) {
+    using Integers = long long __attribute__((vector_size(8 * width)));
+    Real const inRange = x < -708.0 ? broadcast(-708.0) : (x > 709.78 ? broadcast(709.78) : x);
+    Real const shifter = broadcast(0x1.8p52);  // adding it rounds to an integer
+    Real const n = (inRange * 1.4426950408889634 + shifter) - shifter;
+    Real const r = (inRange - n * 0x1.62e42fee00000p-1) - n * 0x1.a39ef35793c76p-33;
+    Real p = broadcast(1.0 / 6227020800.0);  // 1/13!
+    p = p * r + 1.0 / 479001600.0;
+    p = p * r + 1.0 / 39916800.0;
+    p = p * r + 1.0 / 3628800.0;
+    p = p * r + 1.0 / 362880.0;
+    p = p * r + 1.0 / 40320.0;
+    p = p * r + 1.0 / 5040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    // 2^n as 2^a 2^b, a = floor(n/2), b = n - a: each a normal number for n up to 1024.
+    Integers const whole = __builtin_convertvector(n, Integers);
+    Integers const a = whole >> 1;
+    Integers const bitsA = (a + 1023) << 52, bitsB = (whole - a + 1023) << 52;
+    Real twoToA, twoToB;
+    std::memcpy(&twoToA, &bitsA, sizeof twoToA);
+    std::memcpy(&twoToB, &bitsB, sizeof twoToB);
+    Real const e = p * twoToA * twoToB;
+    return x < -708.0 ? broadcast(0.0) : (x > 709.78 ? broadcast(__builtin_inf()) : e);
+}
+
 /// Whether any lane of a mask is true.
 inline bool any(Mask m) {
     long long bits = 0;

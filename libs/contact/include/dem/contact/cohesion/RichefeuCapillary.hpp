@@ -51,14 +51,14 @@ struct RichefeuCapillary {
         return -c.pull * std::exp(-gap * c.inverseDecay);
     }
     double operator()(double gap, double radiusI, double radiusJ) const { return (*this)(gap, constants(radiusI, radiusJ)); }
-    /// The same on lanes of pairs (the batched pair loop): the exponential only in the lanes
-    /// apart (in contact it is exp(-0) = 1), so each lane has operator()'s bits. Lanes all in
-    /// contact (every lane of the loop's contact batch) skip the lane-by-lane test.
+    /// The same on lanes of pairs (the batched pair loop): in contact exactly -kappa R, as
+    /// operator(); apart, the exponential of all lanes at once (lanes::exp, within an ulp of
+    /// std::exp: a call of std::exp per lane took 4 % of a wet step). Lanes all in contact (every
+    /// lane of the loop's contact batch) skip the exponential.
     lanes::Real operator()(lanes::Real gap, lanes::Real pull, lanes::Real inverseDecay) const {
-        if (!lanes::any(gap > 0.0)) return -pull;
-        lanes::Real decay;
-        for (int l = 0; l < lanes::width; ++l) decay[l] = gap[l] > 0.0 ? std::exp(-gap[l] * inverseDecay[l]) : 1.0;
-        return -pull * decay;
+        auto const apart = gap > 0.0;
+        if (!lanes::any(apart)) return -pull;
+        return -pull * lanes::select(apart, lanes::exp(-gap * inverseDecay), lanes::broadcast(1.0));
     }
 };
 

@@ -1,0 +1,70 @@
+// lanes::exp against std::exp (glibc's, correctly rounded in practice): within an ulp in every
+// lane, over the capillary force's range (-60 .. 0: a bridge's gap over its decay length) and
+// over the whole normal range, with 0 below -708, +inf above 709.78 and exactly 1 at 0; and
+// lanes::any.
+#include "dem/core/Lanes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+
+namespace {
+
+using dem::lanes::Real;
+using dem::lanes::width;
+
+/// Distance in units in the last place between two finite doubles of the same sign.
+long long ulps(double a, double b) {
+    std::int64_t ia = 0, ib = 0;
+    std::memcpy(&ia, &a, sizeof a);
+    std::memcpy(&ib, &b, sizeof b);
+    return ia > ib ? ia - ib : ib - ia;
+}
+
+long long worstUlps(double low, double high, unsigned seed) {
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<double> u(low, high);
+    long long worst = 0;
+    for (int k = 0; k < 200000; ++k) {
+        Real x;
+        for (int l = 0; l < width; ++l) x[l] = u(random);
+        Real const e = dem::lanes::exp(x);
+        for (int l = 0; l < width; ++l) {
+            long long const d = ulps(e[l], std::exp(x[l]));
+            EXPECT_LE(d, 1) << "x = " << x[l];
+            worst = std::max(worst, d);
+        }
+    }
+    return worst;
+}
+
+TEST(Lanes, ExpIsWithinAnUlpOfStdExpOverTheBridgesRange) { EXPECT_LE(worstUlps(-60.0, 0.0, 3), 1); }
+
+TEST(Lanes, ExpIsWithinAnUlpOfStdExpOverTheNormalRange) { EXPECT_LE(worstUlps(-708.0, 709.7, 4), 1); }
+
+TEST(Lanes, ExpLimits) {
+    Real x = dem::lanes::broadcast(0.0);
+    x[0] = -800.0;
+    x[width - 1] = 710.0;
+    Real const e = dem::lanes::exp(x);
+    EXPECT_EQ(e[0], 0.0);
+    EXPECT_TRUE(std::isinf(e[width - 1]) && e[width - 1] > 0.0);
+    for (int l = 1; l + 1 < width; ++l) EXPECT_EQ(e[l], 1.0);
+    Real const tiny = dem::lanes::exp(dem::lanes::broadcast(-1e-300));
+    for (int l = 0; l < width; ++l) EXPECT_EQ(tiny[l], 1.0);
+}
+
+TEST(Lanes, AnyIsTrueWhereOneLaneIs) {
+    Real x = dem::lanes::broadcast(-1.0);
+    EXPECT_FALSE(dem::lanes::any(x > 0.0));
+    for (int l = 0; l < width; ++l) {
+        Real y = x;
+        y[l] = 1.0;
+        EXPECT_TRUE(dem::lanes::any(y > 0.0)) << "lane " << l;
+    }
+}
+
+}  // namespace
