@@ -292,10 +292,13 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
 
     contact::PairBatch b;
     // Where the force on j of a pair goes: p.force, or the spill of rows of a later thread.
-    auto forceOn = [&](Index j) { return j < directEnd ? force + 3 * j : spillForce + 3 * (j - directEnd); };
-    auto torqueOn = [&](Index j) { return j < directEnd ? torque + 3 * j : spillTorque + 3 * (j - directEnd); };
+    // These lambdas hold copies of the pointers (captured by value), and the batches' evaluations
+    // copy them again into locals: a store of a one-byte flag may change anything in memory as far
+    // as the compiler knows, so it reloaded every pointer reached through a capture after each.
+    auto forceOn = [=](Index j) { return j < directEnd ? force + 3 * j : spillForce + 3 * (j - directEnd); };
+    auto torqueOn = [=](Index j) { return j < directEnd ? torque + 3 * j : spillTorque + 3 * (j - directEnd); };
     // F on row grain i, -F on its partner j.
-    auto addForce = [&](Index i, Index j, double fx, double fy, double fz) {
+    auto addForce = [=](Index i, Index j, double fx, double fy, double fz) {
         force[3 * i] += fx;
         force[3 * i + 1] += fy;
         force[3 * i + 2] += fz;
@@ -306,7 +309,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     };
     // What either batch gathers of its pair m (grains i, j): radii, v_i - v_j and (wet laws) the
     // bridge's constants.
-    auto gatherRadiiAndVelocity = [&](auto& t, int m, Index i, Index j) {
+    auto gatherRadiiAndVelocity = [=, &law](auto& t, int m, Index i, Index j) {
         t.radiusI[m] = radius[i];
         t.radiusJ[m] = radius[j];
         t.dvx[m] = v[3 * i] - v[3 * j];
@@ -329,22 +332,28 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     };
 
     auto evaluate = [&] {
+        auto const gather = gatherRadiiAndVelocity;
+        auto const add = addForce;
+        auto const torqueOnJ = torqueOn;
+        auto* const pairStates = states;
+        double const* const spin = w;
+        double* const torques = torque;
+        PairForceRecord* const forces = record;
         int const n = b.size;
         // The rest of each interacting pair: radii, v_i - v_j, w_i, w_j and its history.
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
-            auto const& state = states[b.slot[m]];
-            gatherRadiiAndVelocity(b, m, i, j);
-            b.wix[m] = w[3 * i];
-            b.wiy[m] = w[3 * i + 1];
-            b.wiz[m] = w[3 * i + 2];
-            b.wjx[m] = w[3 * j];
-            b.wjy[m] = w[3 * j + 1];
-            b.wjz[m] = w[3 * j + 2];
+            auto const& state = pairStates[b.slot[m]];
+            gather(b, m, i, j);
+            b.wix[m] = spin[3 * i];
+            b.wiy[m] = spin[3 * i + 1];
+            b.wiz[m] = spin[3 * i + 2];
+            b.wjx[m] = spin[3 * j];
+            b.wjy[m] = spin[3 * j + 1];
+            b.wjz[m] = spin[3 * j + 2];
             b.sx[m] = state.tangentialSpring.x();
             b.sy[m] = state.tangentialSpring.y();
             b.sz[m] = state.tangentialSpring.z();
-            b.contact[m] = state.contact;
             if constexpr (Law::hasCohesion) b.bridged[m] = state.bridge != 0 ? 1.0 : 0.0;
         }
         b.pad();
@@ -387,23 +396,23 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             // tau_i = -a_i n x f_t, tau_j = -a_j n x f_t
             double const cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
             double const ai = b.armI[m], aj = b.armJ[m];
-            addForce(i, j, fx, fy, fz);
-            torque[3 * i] -= ai * cx;
-            torque[3 * i + 1] -= ai * cy;
-            torque[3 * i + 2] -= ai * cz;
-            double* const tj = torqueOn(j);
+            add(i, j, fx, fy, fz);
+            torques[3 * i] -= ai * cx;
+            torques[3 * i + 1] -= ai * cy;
+            torques[3 * i + 2] -= ai * cz;
+            double* const tj = torqueOnJ(j);
             tj[0] -= aj * cx;
             tj[1] -= aj * cy;
             tj[2] -= aj * cz;
-            auto& state = states[k];
+            auto& state = pairStates[k];
             state.tangentialSpring = Eigen::Vector3d(b.sx[m], b.sy[m], b.sz[m]);
             state.contact = b.contact[m];
             if constexpr (Law::hasCohesion) state.bridge = b.bridged[m] != 0.0 ? 1 : 0;
             double const gap = b.gap[m];
             if (gap < 0.0) stats.addOverlap(-gap, std::min(b.radiusI[m], b.radiusJ[m]), i, j);
-            if (record != nullptr) {
-                record->normalForce[static_cast<std::size_t>(k)] = fn;
-                record->tangentialForce[static_cast<std::size_t>(k)] = Eigen::Vector3d(ftx, fty, ftz);
+            if (forces != nullptr) {
+                forces->normalForce[static_cast<std::size_t>(k)] = fn;
+                forces->tangentialForce[static_cast<std::size_t>(k)] = Eigen::Vector3d(ftx, fty, ftz);
             }
         }
         b.size = 0;
@@ -414,9 +423,13 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     [[maybe_unused]] auto evaluateApart = [&] {
         if constexpr (Law::hasCohesion) {
             auto& c = bridges;
+            auto const gather = gatherRadiiAndVelocity;  // locals, as in evaluate
+            auto const add = addForce;
+            auto* const pairStates = states;
+            PairForceRecord* const forces = record;
             int const n = c.size;
             for (int m = 0; m < n; ++m) {
-                gatherRadiiAndVelocity(c, m, c.row[m], c.partner[m]);
+                gather(c, m, c.row[m], c.partner[m]);
             }
             c.pad();
             // n, g and dg/dt as for a contact.
@@ -433,13 +446,13 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
                 Index const i = c.row[m], j = c.partner[m];
                 auto const k = c.slot[m];
                 double const fn = c.normalForce[m];
-                addForce(i, j, fn * c.nx[m], fn * c.ny[m], fn * c.nz[m]);
+                add(i, j, fn * c.nx[m], fn * c.ny[m], fn * c.nz[m]);
                 // Apart: no spring (physics.md 3), and the bridge holds or broke.
-                auto& state = states[k];
+                auto& state = pairStates[k];
                 state.tangentialSpring.setZero();
                 state.contact = 0;
                 state.bridge = c.bridged[m] != 0.0 ? 1 : 0;
-                if (record != nullptr) record->normalForce[static_cast<std::size_t>(k)] = fn;
+                if (forces != nullptr) forces->normalForce[static_cast<std::size_t>(k)] = fn;
             }
             c.size = 0;
         }
