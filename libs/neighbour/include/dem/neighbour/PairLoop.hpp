@@ -386,7 +386,8 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             store(b.vz + m, rz - rn * nz);
         }
         law.evaluate(b, dt);
-        // The sums, in list order.
+        // The sums, in list order (the statistics in a local as well, kept in registers).
+        PairLoopStatistics overlaps = stats;
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
             auto const k = b.slot[m];
@@ -409,12 +410,13 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             state.contact = b.contact[m];
             if constexpr (Law::hasCohesion) state.bridge = b.bridged[m] != 0.0 ? 1 : 0;
             double const gap = b.gap[m];
-            if (gap < 0.0) stats.addOverlap(-gap, std::min(b.radiusI[m], b.radiusJ[m]), i, j);
+            if (gap < 0.0) overlaps.addOverlap(-gap, std::min(b.radiusI[m], b.radiusJ[m]), i, j);
             if (forces != nullptr) {
                 forces->normalForce[static_cast<std::size_t>(k)] = fn;
                 forces->tangentialForce[static_cast<std::size_t>(k)] = Eigen::Vector3d(ftx, fty, ftz);
             }
         }
+        stats = overlaps;
         b.size = 0;
     };
 
