@@ -52,7 +52,7 @@ struct PairBatch : PairCandidates {
     double vx[capacity], vy[capacity], vz[capacity];  ///< tangential velocity [m/s]
     // The pair's history, read by the loop and updated by the law.
     double sx[capacity], sy[capacity], sz[capacity];  ///< tangential spring [m]
-    std::uint8_t contact[capacity];
+    std::uint8_t contact[capacity];  ///< set by the law: 1 where the grains overlap (the loop stores it in the state)
     // Wet laws only: whether a bridge joins the pair (1 or 0, a double for the lanes' masks; read
     // and updated by the law) and the bridge's constants (ContactLaw::pairConstants).
     double bridged[capacity];
