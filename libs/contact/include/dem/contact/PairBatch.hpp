@@ -71,7 +71,6 @@ struct PairBatch : PairCandidates {
             radiusI[m] = radiusJ[m] = 0.25;
             sx[m] = sy[m] = sz[m] = 0.0;
             bridged[m] = pull[m] = inverseDecay[m] = 0.0;
-            contact[m] = 0;
         }
     }
 };
