@@ -188,8 +188,8 @@ bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
 std::size_t VerletList::workspaceBytes() const {
     std::size_t spill = 0;
     for (auto const& b : blocks_) spill += (b.spillForce.capacity() + b.spillTorque.capacity()) * sizeof(double);
-    return rows_.capacity() * sizeof(std::int32_t) + static_cast<std::size_t>(referencePosition_.size()) * sizeof(double) + builtIds_.capacity() * sizeof(GrainId) +
-           cells_.bytes() + spill;
+    return rows_.capacity() * sizeof(std::int32_t) + static_cast<std::size_t>(referencePosition_.size()) * sizeof(double) +
+           builtIds_.capacity() * sizeof(GrainId) + cells_.bytes() + spill;
 }
 
 std::size_t VerletList::contactCount() const {

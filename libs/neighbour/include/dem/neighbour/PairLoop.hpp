@@ -194,17 +194,13 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
             ri = _mm512_mask_i32gather_pd(zero, valid, i, radius, 8);
         }
         // r_ij = r_i - r_j, nearest image (NearestImage::apply: at most one period off).
-        __m512d dx = _mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, valid, j3, x, 8));
-        __m512d dy = _mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, valid, j3, x + 1, 8));
+        auto const nearest = [](__m512d d, __m512d half, __m512d minusHalf, __m512d period) {
+            __mmask8 const over = _mm512_cmp_pd_mask(d, half, _CMP_GT_OQ), under = _mm512_cmp_pd_mask(d, minusHalf, _CMP_LT_OQ);
+            return _mm512_mask_add_pd(_mm512_mask_sub_pd(d, over, d, period), under, d, period);
+        };
+        __m512d const dx = nearest(_mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, valid, j3, x, 8)), halfX, minusHalfX, periodX);
+        __m512d const dy = nearest(_mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, valid, j3, x + 1, 8)), halfY, minusHalfY, periodY);
         __m512d const dz = _mm512_sub_pd(zi, _mm512_mask_i32gather_pd(zero, valid, j3, x + 2, 8));
-        {
-            __mmask8 const over = _mm512_cmp_pd_mask(dx, halfX, _CMP_GT_OQ), under = _mm512_cmp_pd_mask(dx, minusHalfX, _CMP_LT_OQ);
-            dx = _mm512_mask_add_pd(_mm512_mask_sub_pd(dx, over, dx, periodX), under, dx, periodX);
-        }
-        {
-            __mmask8 const over = _mm512_cmp_pd_mask(dy, halfY, _CMP_GT_OQ), under = _mm512_cmp_pd_mask(dy, minusHalfY, _CMP_LT_OQ);
-            dy = _mm512_mask_add_pd(_mm512_mask_sub_pd(dy, over, dy, periodY), under, dy, periodY);
-        }
         // |r_ij|^2 as the scalar scan's dx * dx + dy * dy + dz * dz.
         __m512d const d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)));
         __m512d const touching = _mm512_add_pd(ri, _mm512_mask_i32gather_pd(zero, valid, j, radius, 8));
