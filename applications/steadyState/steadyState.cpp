@@ -65,10 +65,23 @@ double meanDiameter(CaseDirectory const& run) {
     return means.meanDiameter;
 }
 
-void report(post::SteadyState const& r, double tau, double window, std::ostream& log) {
-    log << application << ": " << r.windows.size() << " windows of " << number(window) << " tau ("
-        << number(window * tau) << " s, tau = " << number(tau) << " s)";
+std::string percent(double change, double error) {
+    return number(100 * change) + " +- " + number(100 * error) + " %";
+}
+
+void report(post::SteadyState const& r, double tau, post::SteadyStateDict const& dict, std::ostream& log) {
+    bool const trend = dict.settings.criterion == post::SteadyCriterion::trend;
+    log << application << ": " << r.windows.size() << " windows of " << number(dict.windowByTau) << " tau ("
+        << number(dict.windowByTau * tau) << " s, tau = " << number(tau) << " s)";
     if (!r.windows.empty()) log << " from t = " << number(r.windows.front().start);
+    if (trend) {
+        log << "; criterion trend: a line through " << dict.settings.trendWindows << " window means or more drifts by less than "
+            << number(100 * dict.settings.trendTolerance) << " % and within " << number(dict.settings.trendSignificance)
+            << " standard errors";
+    } else {
+        log << "; criterion consecutive: window means within " << number(100 * dict.settings.keTolerance)
+            << " % of the one before";
+    }
     log << "\n";
     auto const when = [&](int k) {
         return k >= 0 ? "window " + std::to_string(k) + " (t = " + number(r.startOf(k)) + " s)" : std::string("not yet");
@@ -87,12 +100,22 @@ void report(post::SteadyState const& r, double tau, double window, std::ostream&
         log << "; average with -time '" << number(r.startOf(r.steadyWindow)) << ":'\n";
     } else {
         log << application << ": not steady";
-        if (!r.windows.empty() && std::isfinite(r.windows.back().keChange)) {
+        if (trend && r.windows.size() < static_cast<std::size_t>(dict.settings.trendWindows)) {
+            log << " (fewer than trendWindows windows: run longer or use shorter windows)";
+        } else if (!trend && !r.windows.empty() && std::isfinite(r.windows.back().keChange)) {
             log << " (last change of the mean kinetic energy " << number(100 * r.windows.back().keChange) << " %)";
         } else if (r.windows.size() < 2) {
             log << " (fewer than two windows: run longer or use a shorter window)";
         }
         log << "; averageFrom in the report: t = " << number(r.averageFrom) << " s, the middle of the run (a fallback)\n";
+    }
+    if (std::isfinite(r.averagedKETrend)) {
+        log << application << ": over the windows from t = " << number(r.averageFrom)
+            << " s a line through the window means drifts: normalizedKE " << percent(r.averagedKETrend, r.averagedKETrendError);
+        if (std::isfinite(r.averagedBoundaryTrend)) {
+            log << ", boundary " << number(r.averagedBoundaryTrend) << " +- " << number(r.averagedBoundaryTrendError) << " <d>";
+        }
+        log << "\n";
     }
     if (r.arrested()) {
         log << application << ": the flow stopped: every window from t = " << number(r.startOf(r.arrestedWindow))
@@ -100,9 +123,12 @@ void report(post::SteadyState const& r, double tau, double window, std::ostream&
     } else if (r.neverFlowed) {
         log << application << ": every window has a mean normalizedKE below restThreshold: the flow never started\n";
     }
-    if (r.noiseLimited) {
+    if (r.noiseLimited && trend) {
+        log << application << ": warning: the window means are too noisy to resolve trendTolerance (" << number(dict.settings.trendSignificance)
+            << " standard errors of the averaged drift reach it, and the drift is not significant): a longer run, or a larger trendTolerance\n";
+    } else if (r.noiseLimited) {
         log << application << ": warning: the window means are too noisy to resolve the tolerance (the standard "
-            << "error of their change exceeds half of it): longer windows, or more rows in energy.dat\n";
+            << "error of their change exceeds half of it): longer windows, more rows in energy.dat, or criterion trend\n";
     }
 }
 
@@ -112,7 +138,9 @@ int run(int argc, char* argv[]) {
          "Finds when the flow became steady (physics.md 7.1): the mean normalizedKE of postProcessing/energy/energy.dat "
          "changes by less than keTolerance between consecutive windows and the plug boundary of "
          "postProcessing/layerProfile/timeSeries/boundary.dat is stable over boundaryWindows windows, to the end of "
-         "the run (system/steadyStateDict -> postProcessing/steadyState/windows.dat, report).",
+         "the run; or, with 'criterion trend;', a straight line through the window means drifts by less than "
+         "trendTolerance and not significantly (system/steadyStateDict -> postProcessing/steadyState/windows.dat, "
+         "report).",
          false});
     commandLine.options().add_options()("plot", "draw steadyState.png with gnuplot from etc/plot/ beside the tables");
     if (!commandLine.parse(argc, argv, std::cout)) return 0;
@@ -146,7 +174,7 @@ int run(int argc, char* argv[]) {
     fs::path const folder = run.postProcessingDir(application, "");
     dem::caseio::writeTable(folder / "windows.dat", post::steadyWindowColumns(), post::steadyWindowRows(result));
     post::steadyStateReport(result, dict, tau).write(folder / "report", "report", "postProcessing/steadyState");
-    report(result, tau, dict.windowByTau, log);
+    report(result, tau, dict, log);
     log << application << ": -> " << (folder / "report").string() << ", " << (folder / "windows.dat").string() << "\n";
     if (commandLine.has("plot")) {
         post::runPlotScript(application, "steadyState.gp",

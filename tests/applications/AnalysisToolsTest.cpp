@@ -9,10 +9,12 @@
 #include "dem/caseio/Dictionary.hpp"
 #include "dem/post/BagnoldFit.hpp"
 #include "dem/post/PlainTable.hpp"
+#include "dem/post/SteadyState.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -114,6 +116,37 @@ TEST(AnalysisTools, SteadyStateFindsTheWindowWorkedOutByHand) {
     auto const windows = dem::post::readPlainTable(folder / "windows.dat", "windows.dat");
     ASSERT_EQ(windows.rows.size(), 10u);
     EXPECT_NEAR(windows.rows[4][windows.column("keChange")], 0.0097, 1e-4);
+    EXPECT_EQ(report.word("criterion"), "consecutive");
+
+    // criterion trend: a noise-free exponential's tail is self-similar, so the line from every
+    // window drifts by the same 2.5-3 of its standard errors (its residuals are the curvature,
+    // which shrinks with the drift): by the trend rule it never stops drifting, where the 2 % rule
+    // calls it steady from window 4. Noise ends that in real flows (SteadyStateTest's ramp). The
+    // report and the table carry the fits either way.
+    dem::test::writeText(run.path() / "system" / "steadyStateDict",
+                         dem::test::dictionaryHeader("system", "steadyStateDict") +
+                             "window 1;\ncriterion trend;\ntrendWindows 4;\n");
+    auto const t = runApplication("steadyState", "-case " + run.path().string());
+    ASSERT_EQ(t.status, 0) << t.output;
+    EXPECT_NE(t.output.find("criterion trend"), std::string::npos) << t.output;
+    auto const trendReport = dem::caseio::Dictionary::read(folder / "report");
+    EXPECT_EQ(trendReport.word("criterion"), "trend");
+    EXPECT_EQ(trendReport.integer("trendWindows"), 4);
+    auto const trendWindows = dem::post::readPlainTable(folder / "windows.dat", "windows.dat");
+    std::size_t const trend = trendWindows.column("keTrend");
+    std::vector<double> x, y;
+    for (std::size_t k = 5; k < 10; ++k) {
+        x.push_back(static_cast<double>(k) + 0.5);
+        y.push_back(trendWindows.rows[k][trendWindows.column("keMean")]);
+    }
+    auto const drift = dem::post::lineDrift(x, y);
+    EXPECT_NEAR(trendWindows.rows[5][trend], drift.change / drift.mean, 1e-9);
+    EXPECT_TRUE(std::isnan(trendWindows.rows[7][trend]));  // the last trendWindows - 1 = 3 rows
+    EXPECT_TRUE(std::isfinite(trendReport.scalar("averagedKETrend")));
+    EXPECT_FALSE(trendReport.boolean("steady"));
+    for (std::size_t k = 0; k < 7; ++k) {
+        EXPECT_GT(trendWindows.rows[k][trend], 2 * trendWindows.rows[k][trendWindows.column("keTrendError")]) << k;
+    }
 }
 
 TEST(AnalysisTools, SteadyStateBadInputWritesNothing) {
@@ -127,6 +160,10 @@ TEST(AnalysisTools, SteadyStateBadInputWritesNothing) {
     expectCleanFailure("steadyState", run.path(), "", "'window' must be", out);
     dem::test::writeText(dict, dem::test::dictionaryHeader("system", "steadyStateDict") + "boundaryWindows 0;\n");
     expectCleanFailure("steadyState", run.path(), "", "boundaryWindows", out);
+    dem::test::writeText(dict, dem::test::dictionaryHeader("system", "steadyStateDict") + "criterion sometimes;\n");
+    expectCleanFailure("steadyState", run.path(), "", "valid: consecutive, trend", out);
+    dem::test::writeText(dict, dem::test::dictionaryHeader("system", "steadyStateDict") + "trendWindows 2;\n");
+    expectCleanFailure("steadyState", run.path(), "", "trendWindows", out);
     fs::remove(dict);
     dem::test::writeText(run.path() / "postProcessing" / "energy" / "energy.dat", "# time kineticEnergy\n0 1\n");
     expectCleanFailure("steadyState", run.path(), "", "normalizedKE", out);

@@ -48,7 +48,75 @@ int firstFromWhichAllPass(std::vector<SteadyWindow> const& windows, Pass pass) {
     return first;
 }
 
+/// The drift of the finite `field` means of windows [first, windows.size()) against the windows'
+/// centres; NaN where fewer than three are finite.
+template <class Field>
+LineDrift windowDrift(std::vector<SteadyWindow> const& windows, std::size_t first, Field field) {
+    std::vector<double> x, y;
+    for (std::size_t k = first; k < windows.size(); ++k) {
+        double const v = field(windows[k]);
+        if (!std::isfinite(v)) continue;
+        x.push_back(0.5 * (windows[k].start + windows[k].end));
+        y.push_back(v);
+    }
+    return lineDrift(x, y);
+}
+
+double keOf(SteadyWindow const& w) { return w.keMean; }
+double boundaryOf(SteadyWindow const& w) { return w.boundaryMean; }
+
+/// Relative to the mean (the kinetic energy's drift).
+LineDrift relative(LineDrift d) {
+    double const scale = std::abs(d.mean);
+    d.change /= scale;
+    d.changeError /= scale;
+    return d;
+}
+
+/// The trend rule (SteadyState.hpp): the earliest of the first `fits` windows whose own fit
+/// passes, with no significant fit after it; -1 if none.
+template <class Passes, class Significant>
+int firstTrendWindow(std::vector<SteadyWindow> const& windows, int fits, Passes passes, Significant significant) {
+    int first = -1;
+    for (int k = fits - 1; k >= 0; --k) {
+        auto const& w = windows[static_cast<std::size_t>(k)];
+        if (passes(w)) first = k;
+        if (significant(w)) break;
+    }
+    return first;
+}
+
 }  // namespace
+
+LineDrift lineDrift(std::vector<double> const& x, std::vector<double> const& y) {
+    LineDrift out;
+    std::size_t const n = std::min(x.size(), y.size());
+    if (n < 3) return out;
+    double mx = 0, my = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        mx += x[i];
+        my += y[i];
+    }
+    mx /= static_cast<double>(n);
+    my /= static_cast<double>(n);
+    double sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        sxx += (x[i] - mx) * (x[i] - mx);
+        sxy += (x[i] - mx) * (y[i] - my);
+    }
+    out.mean = my;
+    if (!(sxx > 0)) return out;
+    double const slope = sxy / sxx;
+    double residuals = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        double const r = y[i] - my - slope * (x[i] - mx);
+        residuals += r * r;
+    }
+    double const span = x[n - 1] - x[0];
+    out.change = slope * span;
+    out.changeError = std::sqrt(residuals / static_cast<double>(n - 2) / sxx) * std::abs(span);
+    return out;
+}
 
 double SteadyState::startOf(int window) const {
     return window >= 0 && window < static_cast<int>(windows.size()) ? windows[static_cast<std::size_t>(window)].start
@@ -66,6 +134,9 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
     if (!(s.boundaryTolerance >= 0)) throw std::invalid_argument("the boundary tolerance must be >= 0");
     if (s.boundaryWindows < 1) throw std::invalid_argument("the boundary needs one window or more");
     if (!(s.restThreshold >= 0)) throw std::invalid_argument("the rest threshold must be >= 0");
+    if (s.trendWindows < 3) throw std::invalid_argument("a trend needs three windows or more");
+    if (!(s.trendTolerance > 0)) throw std::invalid_argument("the trend tolerance must be > 0");
+    if (!(s.trendSignificance > 0)) throw std::invalid_argument("the trend significance must be > 0");
 
     double const t0 = keTime.front(), w = s.windowLength;
     // Full windows only; a slack of 1e-9 W lets a run that ends on a window's end keep it.
@@ -111,6 +182,23 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
             }
         }
     }
+    // Every window's trend to the end, where trendWindows windows or more remain.
+    int const fits = std::max(0, static_cast<int>(out.windows.size()) - s.trendWindows + 1);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(fits); ++k) {
+        auto& win = out.windows[k];
+        LineDrift const drift = relative(windowDrift(out.windows, k, keOf));
+        win.keTrend = drift.change;
+        win.keTrendError = drift.changeError;
+        win.keTrendSteady = std::abs(drift.change) < s.trendTolerance &&
+                            std::abs(drift.change) <= s.trendSignificance * drift.changeError;
+        if (out.hasBoundary) {
+            LineDrift const b = windowDrift(out.windows, k, boundaryOf);
+            win.boundaryTrend = b.change;
+            win.boundaryTrendError = b.changeError;
+            win.boundaryTrendStable = std::abs(b.change) <= s.boundaryTolerance &&
+                                      std::abs(b.change) <= s.trendSignificance * b.changeError;
+        }
+    }
     if (s.restThreshold > 0) {
         double const rest = s.restThreshold;
         int const atRest = firstFromWhichAllPass(out.windows, [rest](SteadyWindow const& x) { return x.keMean < rest; });
@@ -119,9 +207,18 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
         out.neverFlowed = atRest == 0;
         out.arrestedWindow = atRest > 0 ? atRest : -1;
     }
-    out.keWindow = firstFromWhichAllPass(out.windows, [](SteadyWindow const& x) { return x.keSteady; });
+    bool const trend = s.criterion == SteadyCriterion::trend;
+    double const z = s.trendSignificance;
+    out.keWindow = trend ? firstTrendWindow(
+                               out.windows, fits, [](SteadyWindow const& x) { return x.keTrendSteady; },
+                               [z](SteadyWindow const& x) { return std::abs(x.keTrend) > z * x.keTrendError; })
+                         : firstFromWhichAllPass(out.windows, [](SteadyWindow const& x) { return x.keSteady; });
     if (out.hasBoundary) {
-        out.boundaryWindow = firstFromWhichAllPass(out.windows, [](SteadyWindow const& x) { return x.boundaryStable; });
+        out.boundaryWindow =
+            trend ? firstTrendWindow(
+                        out.windows, fits, [](SteadyWindow const& x) { return x.boundaryTrendStable; },
+                        [z](SteadyWindow const& x) { return std::abs(x.boundaryTrend) > z * x.boundaryTrendError; })
+                  : firstFromWhichAllPass(out.windows, [](SteadyWindow const& x) { return x.boundaryStable; });
         if (out.keWindow >= 0 && out.boundaryWindow >= 0) out.steadyWindow = std::max(out.keWindow, out.boundaryWindow);
     } else {
         out.steadyWindow = out.keWindow;
@@ -138,7 +235,22 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
         out.steadyBoundaryError = boundaryBlocks.error();
     }
     out.averageFrom = out.steady() ? out.startOf(out.steadyWindow) : t0 + 0.5 * (keTime.back() - t0);
-    if (out.windows.size() >= 2) {
+    std::size_t averaged = 0;
+    while (averaged < out.windows.size() && out.windows[averaged].start < out.averageFrom - 1e-9 * w) ++averaged;
+    LineDrift const keDrift = relative(windowDrift(out.windows, averaged, keOf));
+    out.averagedKETrend = keDrift.change;
+    out.averagedKETrendError = keDrift.changeError;
+    if (out.hasBoundary) {
+        LineDrift const b = windowDrift(out.windows, averaged, boundaryOf);
+        out.averagedBoundaryTrend = b.change;
+        out.averagedBoundaryTrendError = b.changeError;
+    }
+    if (trend) {
+        // A significant drift is a drift, whatever the noise; an insignificant one that the noise
+        // would let reach the tolerance cannot be told from a steady state.
+        bool const significant = std::abs(out.averagedKETrend) > s.trendSignificance * out.averagedKETrendError;
+        out.noiseLimited = !significant && !(s.trendSignificance * out.averagedKETrendError < s.trendTolerance);
+    } else if (out.windows.size() >= 2) {
         auto const& a = out.windows[out.windows.size() - 2];
         auto const& b = out.windows.back();
         double const changeError = std::hypot(a.keError, b.keError) / std::abs(a.keMean);

@@ -18,6 +18,22 @@
 /// windows exceeds keTolerance / 2, the windows are too short to resolve the tolerance:
 /// `noiseLimited` says so.
 ///
+/// Trend (`criterion trend`, for small samples whose window means scatter by more than 2 %): a
+/// straight line is fitted (least squares) through the window means from window k to the end, at
+/// the windows' centres; its change from the first to the last centre is the drift over that span,
+/// relative to the mean for the kinetic energy and in <d> for the boundary, and its standard error
+/// comes from the residuals (the window means taken as independent: windows far longer than the
+/// rows' correlation time; when they are not, the error is underestimated and fewer flows pass). A
+/// drift is significant when it exceeds `trendSignificance` (2) standard errors. The kinetic
+/// energy has stopped drifting from window k when the fit from k (at least `trendWindows` (6)
+/// windows) drifts by less than `trendTolerance` (10 %) and not significantly, and no fit from a
+/// later window (with trendWindows windows or more) drifts significantly: a flow that rises and
+/// falls again inside the span fails on its falling part. The boundary likewise, with
+/// `boundaryTolerance` in <d> over the span. Every window's fit is reported either way, and so is
+/// the fit over the windows averaged (from averageFrom), the drift of what was averaged.
+/// `noiseLimited` is then set when that drift is not significant but trendSignificance standard
+/// errors of it reach trendTolerance (the data cannot tell a drift of the tolerance from none).
+///
 /// Arrest: a flow that stops is not "steady" by the 2 % rule (its kinetic energy keeps falling by
 /// orders of magnitude). It is `arrested` from the first window on which every window to the end
 /// has a mean normalised kinetic energy below `restThreshold` (default 1e-3: baseGlue calls a
@@ -29,8 +45,14 @@
 
 namespace dem::post {
 
+enum class SteadyCriterion { consecutive, trend };
+
 struct SteadyStateSettings {
     double windowLength = 0;         ///< [s], > 0
+    SteadyCriterion criterion = SteadyCriterion::consecutive;
+    int trendWindows = 6;            ///< fewest windows in a trend fit, >= 3
+    double trendTolerance = 0.1;     ///< largest relative KE drift over a fitted span, > 0
+    double trendSignificance = 2;    ///< standard errors beyond which a drift is significant, > 0
     double keTolerance = 0.02;       ///< relative change of the window means, > 0
     double boundaryTolerance = 1.0;  ///< spread of the boundary's window means (units of the boundary series)
     int boundaryWindows = 3;         ///< >= 1
@@ -48,7 +70,27 @@ struct SteadyWindow {
     double boundaryMean = std::numeric_limits<double>::quiet_NaN();
     double boundarySpread = std::numeric_limits<double>::quiet_NaN();  ///< over this and the windows before
     bool boundaryStable = false;    ///< boundarySpread <= boundaryTolerance
+    /// The straight line through the window means from this window to the end: its change over
+    /// the span (relative to the mean for the KE, in boundary units for the boundary) and that
+    /// change's standard error. NaN in the last trendWindows - 1 windows (too few to follow) and
+    /// where fewer than three of the means are finite.
+    double keTrend = std::numeric_limits<double>::quiet_NaN();
+    double keTrendError = std::numeric_limits<double>::quiet_NaN();
+    bool keTrendSteady = false;      ///< |keTrend| < trendTolerance and not significant
+    double boundaryTrend = std::numeric_limits<double>::quiet_NaN();
+    double boundaryTrendError = std::numeric_limits<double>::quiet_NaN();
+    bool boundaryTrendStable = false;  ///< |boundaryTrend| <= boundaryTolerance and not significant
 };
+
+/// A straight line through (x, y) by least squares: its change from the first to the last x,
+/// `change`, and that change's standard error from the residuals (n - 2 degrees of freedom). NaN
+/// for fewer than three points or a single x.
+struct LineDrift {
+    double change = std::numeric_limits<double>::quiet_NaN();
+    double changeError = std::numeric_limits<double>::quiet_NaN();
+    double mean = std::numeric_limits<double>::quiet_NaN();  ///< of the y
+};
+LineDrift lineDrift(std::vector<double> const& x, std::vector<double> const& y);
 
 struct SteadyState {
     std::vector<SteadyWindow> windows;
@@ -70,6 +112,12 @@ struct SteadyState {
     /// Where averages should start: the start of the steady state; when there is none, the middle
     /// of the run (a fallback the scripts use so that a short run is still analysed, and say so).
     double averageFrom = 0;
+    /// The trend over the windows averaged (those starting at averageFrom or later; NaN with
+    /// fewer than three): the drift of what was averaged, whichever criterion decided.
+    double averagedKETrend = std::numeric_limits<double>::quiet_NaN();
+    double averagedKETrendError = std::numeric_limits<double>::quiet_NaN();
+    double averagedBoundaryTrend = std::numeric_limits<double>::quiet_NaN();
+    double averagedBoundaryTrendError = std::numeric_limits<double>::quiet_NaN();
 
     bool steady() const { return steadyWindow >= 0; }
     bool arrested() const { return arrestedWindow >= 0; }

@@ -9,10 +9,15 @@
 ///     boundaryTolerance  1;     // largest spread of the plug boundary's window means, in <d> (>= 0)
 ///     boundaryWindows    3;     // how many windows that spread is taken over (>= 1)
 ///     restThreshold      1e-3;  // mean normalizedKE below which a window is at rest (0: no arrest check)
+///     criterion          consecutive;  // or trend (SteadyState.hpp): a line through the window means
+///     trendWindows       6;     // fewest windows in a trend fit (>= 3)
+///     trendTolerance     0.1;   // largest relative KE drift over a fitted span (> 0)
+///     trendSignificance  2;     // standard errors beyond which a drift is significant (> 0)
 ///
 /// `postProcessing/steadyState/windows.dat`, one row per window, columns
 ///     window start end keSamples keMean keError keChange keSteady boundarySamples boundaryMean
-///     boundarySpread boundaryStable
+///     boundarySpread boundaryStable keTrend keTrendError keTrendSteady boundaryTrend
+///     boundaryTrendError boundaryTrendStable
 /// (keMean: the mean normalizedKE of energy.dat's rows in the window; boundaryMean: the mean
 /// boundaryHeightByD of layerProfile -timeSeries's boundary.dat; nan where a window has none).
 ///
@@ -21,7 +26,9 @@
 /// steadyTime steady, arrested arrestedWindow arrestedTime (the flow stopped: every window from
 /// there on at rest) (-1 and nan for what was not found); averageFrom (steadyTime, or the middle of
 /// the run when it is not steady); steadyKE steadyKEError steadyBoundary
-/// steadyBoundaryError (over the steady windows); noiseLimited; lastKEChange.
+/// steadyBoundaryError (over the steady windows); averagedKETrend averagedKETrendError
+/// averagedBoundaryTrend averagedBoundaryTrendError (the drift of the windows averaged, from
+/// averageFrom on); noiseLimited; lastKEChange.
 
 #include "dem/caseio/Dictionary.hpp"
 #include "dem/post/SteadyState.hpp"
