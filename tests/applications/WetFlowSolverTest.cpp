@@ -125,6 +125,27 @@ void writeWetScene(fs::path const& root, std::uint32_t seed) {
     dem::vtkio::writeParticles(root / "0" / "particles.vtp", p, {}, dem::vtkio::WriteFormat::binary);
 }
 
+TEST(WetFlowSolver, ADryModelNamesTheWetKeywordsItIgnores) {
+    // model none with the wet keywords of a wet case beside it: the run is dry (the restitution
+    // above is the dry one) and the log says which keywords do nothing.
+    TemporaryCase run("dryWithWetKeywords");
+    copyCase(tutorial, run.path());
+    writeText(run.path() / "constant" / "capillaryProperties",
+              header("constant", "capillaryProperties") + "model none;\ncohesionStress 117.52;\nviscosity 0.2;\n");
+    auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("model none (dry, no liquid bridges): ignoring cohesionStress, viscosity"), std::string::npos)
+        << r.output;
+    // Without them, no such line.
+    writeText(run.path() / "constant" / "capillaryProperties", header("constant", "capillaryProperties") + "model none;\n");
+    for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) {
+        if (t.name != "0") fs::remove_all(t.path);
+    }
+    auto const plain = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    ASSERT_EQ(plain.status, 0) << plain.output;
+    EXPECT_EQ(plain.output.find("ignoring"), std::string::npos) << plain.output;
+}
+
 TEST(WetFlowSolver, RestartFromAnyTimeFolderIsBitIdentical) {
     TemporaryCase whole("restartWhole");
     writeWetScene(whole.path(), 7);

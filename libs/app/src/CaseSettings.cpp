@@ -37,8 +37,17 @@ CapillaryProperties readCapillaryProperties(caseio::CaseDirectory const& run, do
     CapillaryProperties c;
     c.model = d.choice("model", {"none", "richefeu"});
     if (!c.wet()) {
-        d.warnUnknown(log, {"cohesionStress", "surfaceTension", "contactAngle", "bridgeVolume", "viscosity", "roughness",
-                            "lambdaFactor"});
+        // A dry scene keeps the wet keywords of the case it was copied from (switching `model`
+        // back makes it wet again), but says that they do nothing.
+        std::string ignored;
+        for (char const* key : {"cohesionStress", "surfaceTension", "contactAngle", "bridgeVolume", "viscosity",
+                                "roughness", "lambdaFactor"}) {
+            if (d.found(key)) ignored += (ignored.empty() ? "" : ", ") + std::string(key);
+        }
+        if (!ignored.empty()) {
+            log << d.name() << ": model none (dry, no liquid bridges): ignoring " << ignored << "\n";
+        }
+        d.warnUnknown(log);
         return c;
     }
     c.contactAngle = d.scalarOr("contactAngle", 0.0, Range::closedOpen(0.0, 90.0)) * std::numbers::pi / 180.0;
