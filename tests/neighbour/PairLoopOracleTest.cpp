@@ -103,7 +103,16 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
     if (smallFraction > 0.0) {
         // The scan's lanes take 8 listed pairs at a time; where their rows are 8 grains or more
         // apart, it gathers the row grains instead of picking them from a few in a row: both ways are run.
-        auto const& rows = list.rows();
+        std::vector<std::int32_t> rows;  // the row grain of each listed pair (VerletList::rows in AVX-512 builds)
+        for (std::size_t i = 0; i + 1 < list.offsets().size(); ++i) {
+            rows.insert(rows.end(), static_cast<std::size_t>(list.offsets()[i + 1] - list.offsets()[i]),
+                        static_cast<std::int32_t>(i));
+        }
+#ifdef DEM_PAIR_SCAN_AVX512
+        EXPECT_EQ(rows, list.rows());
+#else
+        EXPECT_TRUE(list.rows().empty());
+#endif
         int spread = 0;
         for (std::size_t k = 0; k + 8 <= rows.size(); k += 8) spread += rows[k + 7] - rows[k] >= 8 ? 1 : 0;
         ASSERT_GT(spread, 5);

@@ -86,14 +86,18 @@ void VerletList::build(ParticleArrays const& p, Box const& box) {
 
     // Partners of each row in increasing index, so the list depends only on the positions and bridges.
     states_.resize(neighbours_.size());
-    rows_.resize(neighbours_.size());
     for (Index i = 0; i < n; ++i) {
         auto const b = neighbours_.begin() + offsets_[static_cast<std::size_t>(i)];
         auto const e = neighbours_.begin() + offsets_[static_cast<std::size_t>(i) + 1];
         std::sort(b, e);
+    }
+#ifdef DEM_PAIR_SCAN_AVX512
+    rows_.resize(neighbours_.size());
+    for (Index i = 0; i < n; ++i) {
         std::fill(rows_.begin() + offsets_[static_cast<std::size_t>(i)], rows_.begin() + offsets_[static_cast<std::size_t>(i) + 1],
                   static_cast<std::int32_t>(i));
     }
+#endif
     if (!seeded_.empty()) {
         for (Index i = 0; i < n; ++i) {
             for (auto k = offsets_[static_cast<std::size_t>(i)]; k < offsets_[static_cast<std::size_t>(i) + 1]; ++k) {

@@ -21,13 +21,11 @@
 #include <omp.h>
 #endif
 
-#if defined(__AVX512F__) && defined(__AVX512VL__)
+#ifdef DEM_PAIR_SCAN_AVX512  // VerletList.hpp: the scan takes 8 listed pairs at a time
 #include <immintrin.h>
 
 #include <cstddef>
 #include <limits>
-/// The batched loop's scan takes 8 listed pairs at a time (gathers, masks, compressed stores).
-#define DEM_PAIR_SCAN_AVX512 1
 #endif
 
 namespace dem::neighbour {

@@ -17,6 +17,12 @@
 #include "dem/core/ParticleArrays.hpp"
 #include "dem/neighbour/CellList.hpp"
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+/// The batched pair loop's scan (PairLoop.hpp) takes 8 listed pairs at a time across rows
+/// (gathers, masks, compressed stores), and the list keeps each pair's row grain for it.
+#define DEM_PAIR_SCAN_AVX512 1
+#endif
+
 #include <algorithm>
 #include <cstdint>
 #include <unordered_map>
@@ -115,7 +121,8 @@ public:
     std::vector<std::int32_t> const& offsets() const { return offsets_; }
     std::vector<std::int32_t> const& neighbours() const { return neighbours_; }
     /// The row grain i of each listed pair, alongside neighbours(): for the pair loop's scan,
-    /// which takes the pairs lanes at a time across rows (AVX-512).
+    /// which takes the pairs lanes at a time across rows (AVX-512). Empty in builds without that
+    /// scan (DEM_PAIR_SCAN_AVX512), which do not need it.
     std::vector<std::int32_t> const& rows() const { return rows_; }
     std::vector<contact::PairState>& states() { return states_; }
     std::vector<contact::PairState> const& states() const { return states_; }
