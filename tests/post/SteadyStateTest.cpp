@@ -224,12 +224,13 @@ TEST(SteadyState, TrendWaitsForTheRampToEnd) {
 
 TEST(SteadyState, TrendRejectsARiseAndFallInsideTheSpan) {
     // KE = 1 + 0.5 sin(pi t / 20) over 20 windows: symmetric about the middle, so the line through
-    // all of them has no slope and passes alone; the fits from the falling half drift downwards
-    // significantly, so the flow is not steady.
+    // all of them has no slope (it alone would pass), but its halves rise and fall significantly;
+    // from every later window the falling part makes the line or a half drift, so it is not steady.
     auto const ke = sample([](double t) { return 1 + 0.5 * std::sin(3.14159265358979 * t / 20); }, 20, 1000);
     auto const r = detectSteadyState(ke.t, ke.v, {}, {}, trendWindows());
     EXPECT_NEAR(r.windows[0].keTrend, 0.0, 1e-3);
-    EXPECT_TRUE(r.windows[0].keTrendSteady);
+    EXPECT_LE(std::abs(r.windows[0].keTrend), 2 * r.windows[0].keTrendError);
+    EXPECT_FALSE(r.windows[0].keTrendSteady);
     EXPECT_LT(r.windows[14].keTrend, -2 * r.windows[14].keTrendError);
     EXPECT_FALSE(r.steady());
     EXPECT_EQ(r.keWindow, -1);

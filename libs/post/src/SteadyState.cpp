@@ -48,12 +48,12 @@ int firstFromWhichAllPass(std::vector<SteadyWindow> const& windows, Pass pass) {
     return first;
 }
 
-/// The drift of the finite `field` means of windows [first, windows.size()) against the windows'
+/// The drift of the finite `field` means of windows [first, last) against the windows'
 /// centres; NaN where fewer than three are finite.
 template <class Field>
-LineDrift windowDrift(std::vector<SteadyWindow> const& windows, std::size_t first, Field field) {
+LineDrift windowDrift(std::vector<SteadyWindow> const& windows, std::size_t first, std::size_t last, Field field) {
     std::vector<double> x, y;
-    for (std::size_t k = first; k < windows.size(); ++k) {
+    for (std::size_t k = first; k < last; ++k) {
         double const v = field(windows[k]);
         if (!std::isfinite(v)) continue;
         x.push_back(0.5 * (windows[k].start + windows[k].end));
@@ -73,17 +73,41 @@ LineDrift relative(LineDrift d) {
     return d;
 }
 
-/// The trend rule (SteadyState.hpp): the earliest of the first `fits` windows whose own fit
-/// passes, with no significant fit after it; -1 if none.
-template <class Passes, class Significant>
-int firstTrendWindow(std::vector<SteadyWindow> const& windows, int fits, Passes passes, Significant significant) {
-    int first = -1;
-    for (int k = fits - 1; k >= 0; --k) {
-        auto const& w = windows[static_cast<std::size_t>(k)];
-        if (passes(w)) first = k;
-        if (significant(w)) break;
+struct TrendTest {
+    LineDrift whole;      ///< the line from `first` to the end
+    bool passes = false;  ///< the trend rule of SteadyState.hpp
+};
+
+/// The trend rule on windows [first, end): the line through them drifts by less than
+/// `tolerance` (or as much, with orEqual) and not significantly, and neither does the line
+/// through either half (first floor(n / 2) windows, the rest) significantly.
+template <class Field>
+TrendTest trendTest(std::vector<SteadyWindow> const& windows, std::size_t first, Field field, bool relativeChange,
+                    double tolerance, bool orEqual, double significance) {
+    auto const drift = [&](std::size_t a, std::size_t b) {
+        LineDrift const d = windowDrift(windows, a, b, field);
+        return relativeChange ? relative(d) : d;
+    };
+    auto const significant = [significance](LineDrift const& d) {
+        return std::abs(d.change) > significance * d.changeError;  // false for NaN
+    };
+    std::size_t const end = windows.size(), middle = first + (end - first) / 2;
+    TrendTest t;
+    t.whole = drift(first, end);
+    double const size = std::abs(t.whole.change);
+    bool const small = orEqual ? size <= tolerance : size < tolerance;
+    t.passes = small && std::isfinite(t.whole.changeError) && !significant(t.whole) && !significant(drift(first, middle)) &&
+               !significant(drift(middle, end));
+    return t;
+}
+
+/// The first of the first `fits` windows that `passes`; -1 if none.
+template <class Passes>
+int firstPassing(std::vector<SteadyWindow> const& windows, int fits, Passes passes) {
+    for (int k = 0; k < fits; ++k) {
+        if (passes(windows[static_cast<std::size_t>(k)])) return k;
     }
-    return first;
+    return -1;
 }
 
 }  // namespace
@@ -186,17 +210,17 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
     int const fits = std::max(0, static_cast<int>(out.windows.size()) - s.trendWindows + 1);
     for (std::size_t k = 0; k < static_cast<std::size_t>(fits); ++k) {
         auto& win = out.windows[k];
-        LineDrift const drift = relative(windowDrift(out.windows, k, keOf));
-        win.keTrend = drift.change;
-        win.keTrendError = drift.changeError;
-        win.keTrendSteady = std::abs(drift.change) < s.trendTolerance &&
-                            std::abs(drift.change) <= s.trendSignificance * drift.changeError;
+        TrendTest const energy =
+            trendTest(out.windows, k, keOf, true, s.trendTolerance, false, s.trendSignificance);
+        win.keTrend = energy.whole.change;
+        win.keTrendError = energy.whole.changeError;
+        win.keTrendSteady = energy.passes;
         if (out.hasBoundary) {
-            LineDrift const b = windowDrift(out.windows, k, boundaryOf);
-            win.boundaryTrend = b.change;
-            win.boundaryTrendError = b.changeError;
-            win.boundaryTrendStable = std::abs(b.change) <= s.boundaryTolerance &&
-                                      std::abs(b.change) <= s.trendSignificance * b.changeError;
+            TrendTest const b =
+                trendTest(out.windows, k, boundaryOf, false, s.boundaryTolerance, true, s.trendSignificance);
+            win.boundaryTrend = b.whole.change;
+            win.boundaryTrendError = b.whole.changeError;
+            win.boundaryTrendStable = b.passes;
         }
     }
     if (s.restThreshold > 0) {
@@ -208,18 +232,20 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
         out.arrestedWindow = atRest > 0 ? atRest : -1;
     }
     bool const trend = s.criterion == SteadyCriterion::trend;
-    double const z = s.trendSignificance;
-    out.keWindow = trend ? firstTrendWindow(
-                               out.windows, fits, [](SteadyWindow const& x) { return x.keTrendSteady; },
-                               [z](SteadyWindow const& x) { return std::abs(x.keTrend) > z * x.keTrendError; })
+    out.keWindow = trend ? firstPassing(out.windows, fits, [](SteadyWindow const& x) { return x.keTrendSteady; })
                          : firstFromWhichAllPass(out.windows, [](SteadyWindow const& x) { return x.keSteady; });
     if (out.hasBoundary) {
         out.boundaryWindow =
-            trend ? firstTrendWindow(
-                        out.windows, fits, [](SteadyWindow const& x) { return x.boundaryTrendStable; },
-                        [z](SteadyWindow const& x) { return std::abs(x.boundaryTrend) > z * x.boundaryTrendError; })
+            trend ? firstPassing(out.windows, fits, [](SteadyWindow const& x) { return x.boundaryTrendStable; })
                   : firstFromWhichAllPass(out.windows, [](SteadyWindow const& x) { return x.boundaryStable; });
-        if (out.keWindow >= 0 && out.boundaryWindow >= 0) out.steadyWindow = std::max(out.keWindow, out.boundaryWindow);
+        if (trend) {
+            // Each window's test runs to the end, so the steady state starts where both pass at once.
+            out.steadyWindow = firstPassing(out.windows, fits, [](SteadyWindow const& x) {
+                return x.keTrendSteady && x.boundaryTrendStable;
+            });
+        } else if (out.keWindow >= 0 && out.boundaryWindow >= 0) {
+            out.steadyWindow = std::max(out.keWindow, out.boundaryWindow);
+        }
     } else {
         out.steadyWindow = out.keWindow;
     }
@@ -237,11 +263,11 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
     out.averageFrom = out.steady() ? out.startOf(out.steadyWindow) : t0 + 0.5 * (keTime.back() - t0);
     std::size_t averaged = 0;
     while (averaged < out.windows.size() && out.windows[averaged].start < out.averageFrom - 1e-9 * w) ++averaged;
-    LineDrift const keDrift = relative(windowDrift(out.windows, averaged, keOf));
+    LineDrift const keDrift = relative(windowDrift(out.windows, averaged, out.windows.size(), keOf));
     out.averagedKETrend = keDrift.change;
     out.averagedKETrendError = keDrift.changeError;
     if (out.hasBoundary) {
-        LineDrift const b = windowDrift(out.windows, averaged, boundaryOf);
+        LineDrift const b = windowDrift(out.windows, averaged, out.windows.size(), boundaryOf);
         out.averagedBoundaryTrend = b.change;
         out.averagedBoundaryTrendError = b.changeError;
     }

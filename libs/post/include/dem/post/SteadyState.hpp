@@ -25,14 +25,18 @@
 /// comes from the residuals (the window means taken as independent: windows far longer than the
 /// rows' correlation time; when they are not, the error is underestimated and fewer flows pass). A
 /// drift is significant when it exceeds `trendSignificance` (2) standard errors. The kinetic
-/// energy has stopped drifting from window k when the fit from k (at least `trendWindows` (6)
-/// windows) drifts by less than `trendTolerance` (10 %) and not significantly, and no fit from a
-/// later window (with trendWindows windows or more) drifts significantly: a flow that rises and
-/// falls again inside the span fails on its falling part. The boundary likewise, with
-/// `boundaryTolerance` in <d> over the span. Every window's fit is reported either way, and so is
-/// the fit over the windows averaged (from averageFrom), the drift of what was averaged.
-/// `noiseLimited` is then set when that drift is not significant but trendSignificance standard
-/// errors of it reach trendTolerance (the data cannot tell a drift of the tolerance from none).
+/// energy passes from window k when the line from k (at least `trendWindows` (6) windows) drifts
+/// by less than `trendTolerance` (10 %) and not significantly, and the lines through each half of
+/// that span (its first floor(n/2) windows, the rest) do not drift significantly either: a flow
+/// that rises and falls again inside the span fails on one half. It has stopped drifting from the
+/// first window that passes; the boundary likewise, with `boundaryTolerance` in <d> over the span.
+/// Each test runs to the end of the run, so the flow is steady from the first window at which both
+/// pass. Three tests per window, not one per later window: with a test for every later start, one
+/// of the noisiest short spans would cross two standard errors by chance in most stationary runs.
+/// Every window's line is reported either way, and so is the line over the windows averaged (from
+/// averageFrom), the drift of what was averaged. `noiseLimited` is then set when that drift is not
+/// significant but trendSignificance standard errors of it reach trendTolerance (the data cannot
+/// tell a drift of the tolerance from none).
 ///
 /// Arrest: a flow that stops is not "steady" by the 2 % rule (its kinetic energy keeps falling by
 /// orders of magnitude). It is `arrested` from the first window on which every window to the end
@@ -76,10 +80,10 @@ struct SteadyWindow {
     /// where fewer than three of the means are finite.
     double keTrend = std::numeric_limits<double>::quiet_NaN();
     double keTrendError = std::numeric_limits<double>::quiet_NaN();
-    bool keTrendSteady = false;      ///< |keTrend| < trendTolerance and not significant
+    bool keTrendSteady = false;      ///< the trend rule passes from this window (|keTrend| < trendTolerance, ...)
     double boundaryTrend = std::numeric_limits<double>::quiet_NaN();
     double boundaryTrendError = std::numeric_limits<double>::quiet_NaN();
-    bool boundaryTrendStable = false;  ///< |boundaryTrend| <= boundaryTolerance and not significant
+    bool boundaryTrendStable = false;  ///< likewise the boundary (|boundaryTrend| <= boundaryTolerance, ...)
 };
 
 /// A straight line through (x, y) by least squares: its change from the first to the last x,
@@ -96,7 +100,7 @@ struct SteadyState {
     std::vector<SteadyWindow> windows;
     int keWindow = -1;        ///< the window from which the kinetic energy stopped drifting; -1: not yet
     int boundaryWindow = -1;  ///< likewise the boundary; -1: not yet (or no boundary series)
-    int steadyWindow = -1;    ///< max of the two when both are found
+    int steadyWindow = -1;    ///< consecutive: max of the two when both are found; trend: the first window where both pass
     int arrestedWindow = -1;  ///< the window from which every window is at rest, after one that was not; -1: not arrested
     bool neverFlowed = false; ///< every window at rest (the flow never started)
     bool noiseLimited = false;
