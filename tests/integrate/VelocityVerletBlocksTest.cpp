@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace {
@@ -112,3 +113,47 @@ TEST(VelocityVerletBlocks, FusedPassesAreTheSeparateOnes) {
 }
 
 }  // namespace
+
+TEST(VelocityVerletBlocks, TheFirstPassMeasuresTheLargestDisplacement) {
+    // beginStep with reference positions returns the largest squared displacement of its grains
+    // after the wrap, by the nearest image: checked against Box::minimumImage grain by grain,
+    // with references across the periodic edges (a grain that left at x = 0.01 and came back at
+    // 0 moved by a little, not by a period). The blocks' largest combine to the whole one.
+    Index const n = 101;
+    Box box;
+    box.periodX = box.periodY = 0.01;
+    double const dt = 1e-4;  // long steps: displacements of about 1e-4 m
+    integrate::VelocityVerlet vv;
+    ParticleArrays p = randomGrains(n, 21);
+    for (Index i = 0; i < n; ++i) p.position.col(i) = box.wrap(p.position.col(i));
+    Eigen::Matrix3Xd reference = p.position;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-2e-4, 2e-4);
+    for (Index i = 0; i < n; i += 3) {
+        reference.col(i) = box.wrap(reference.col(i) + Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    }
+    reference.col(10).x() = 0.0099;  // near the edge, against a grain moved across it
+    p.position.col(10).x() = 0.00995;
+    p.velocity.col(10).x() = 2.0;
+    p.fixed[10] = 0;
+    ParticleArrays moved = p;
+    Eigen::Matrix3Xd v(3, n), w(3, n);
+    double const whole = vv.beginStep(moved, dt, box, v, w, 0, n, reference.data());
+    double expected = 0.0;
+    for (Index i = 0; i < n; ++i) {
+        expected = std::max(expected, box.minimumImage(moved.position.col(i) - reference.col(i)).squaredNorm());
+    }
+    EXPECT_NEAR(moved.position(0, 10), 0.00995 + 2e-4 - 0.01, 1e-15);  // wrapped to the other side
+    EXPECT_DOUBLE_EQ(whole, expected);
+    EXPECT_GT(whole, 1e-8);
+    EXPECT_LT(whole, 2e-7);
+    ParticleArrays halves = p;
+    double const a = vv.beginStep(halves, dt, box, v, w, 0, 40, reference.data());
+    double const b = vv.beginStep(halves, dt, box, v, w, 40, n, reference.data());
+    EXPECT_EQ(std::max(a, b), whole);
+    expectSame(halves, moved, "with the measurement");
+    // Without reference positions, nothing is measured.
+    ParticleArrays plain = p;
+    EXPECT_EQ(vv.beginStep(plain, dt, box, v, w), 0.0);
+    expectSame(plain, moved, "without it");
+}

@@ -164,12 +164,9 @@ void VerletList::sortAndBuild(ParticleArrays& p, Box const& box, std::vector<Ind
 
 bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
     if (builds_ == 0 || referencePosition_.cols() != p.position.cols()) return true;
-    // The largest displacement since the build, nearest image by compare and subtract (positions
-    // are wrapped, so at most one period off), in blocks that the compiler vectorises.
+    // The largest displacement since the build (Box::displacement), in blocks that the compiler vectorises.
     double const limit2 = 0.25 * skin_ * skin_;
-    double const lx = box.periodicX() ? box.periodX : 0.0, ly = box.periodicY() ? box.periodY : 0.0;
-    double const hx = box.periodicX() ? 0.5 * lx : std::numeric_limits<double>::infinity();
-    double const hy = box.periodicY() ? 0.5 * ly : std::numeric_limits<double>::infinity();
+    auto const image = box.displacement();
     double const* const x = p.position.data();
     double const* const r = referencePosition_.data();
     Index const n = p.size();
@@ -177,13 +174,7 @@ bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
     for (Index b0 = 0; b0 < n; b0 += block) {
         Index const b1 = std::min(n, b0 + block);
         double largest = 0.0;
-        for (Index i = b0; i < b1; ++i) {
-            double dx = x[3 * i] - r[3 * i], dy = x[3 * i + 1] - r[3 * i + 1];
-            double const dz = x[3 * i + 2] - r[3 * i + 2];
-            dx -= dx > hx ? lx : (dx < -hx ? -lx : 0.0);
-            dy -= dy > hy ? ly : (dy < -hy ? -ly : 0.0);
-            largest = std::max(largest, dx * dx + dy * dy + dz * dz);
-        }
+        for (Index i = b0; i < b1; ++i) largest = std::max(largest, image.squared(x + 3 * i, r + 3 * i));
         if (largest > limit2) return true;
     }
     return false;

@@ -23,6 +23,26 @@ struct Box {
         return d;
     }
 
+    /// |x - r|^2 by the nearest image, for two positions inside the box (wrapped, so at most one
+    /// period apart in each periodic direction): compare and subtract, no division, so loops over
+    /// the grains vectorise. How far a grain moved since the neighbour list was built.
+    struct Displacement {
+        double lx = 0.0, ly = 0.0;  ///< periods, 0 when open
+        double hx = 0.0, hy = 0.0;  ///< half periods, infinite when open
+        double squared(double const* x, double const* r) const {
+            double dx = x[0] - r[0], dy = x[1] - r[1];
+            double const dz = x[2] - r[2];
+            dx -= dx > hx ? lx : (dx < -hx ? -lx : 0.0);
+            dy -= dy > hy ? ly : (dy < -hy ? -ly : 0.0);
+            return dx * dx + dy * dy + dz * dz;
+        }
+    };
+    Displacement displacement() const {
+        double const inf = HUGE_VAL;
+        return {periodicX() ? periodX : 0.0, periodicY() ? periodY : 0.0, periodicX() ? 0.5 * periodX : inf,
+                periodicY() ? 0.5 * periodY : inf};
+    }
+
     /// A position brought into [0, period) in each periodic direction.
     Eigen::Vector3d wrap(Eigen::Vector3d r) const {
         if (periodicX()) r.x() -= periodX * std::floor(r.x() / periodX);

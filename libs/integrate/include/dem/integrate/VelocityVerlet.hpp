@@ -59,8 +59,12 @@ struct VelocityVerlet {
     /// result is the same bit for bit. The buffers must have p's size. Grains [begin, end) only
     /// (end < 0: to the last), so that threads can each take a block of rows: every grain's
     /// arithmetic is its own, and the result does not depend on how the grains are cut.
-    void beginStep(ParticleArrays& p, double dt, Box const& box, Eigen::Matrix3Xd& velocity,
-                   Eigen::Matrix3Xd& angularVelocity, Index begin = 0, Index end = -1) const {
+    /// With `reference` (positions of p's size, the neighbour list's at its build), it returns the
+    /// largest squared displacement of these grains from them (Box::displacement) after the wrap:
+    /// the list's rebuild check without a pass of its own over the positions. Else 0.
+    double beginStep(ParticleArrays& p, double dt, Box const& box, Eigen::Matrix3Xd& velocity,
+                     Eigen::Matrix3Xd& angularVelocity, Index begin = 0, Index end = -1,
+                     double const* reference = nullptr) const {
         double const half = 0.5 * dt;
         bool const predict = dampingVelocity == DampingVelocity::predicted;
         bool const px = box.periodicX(), py = box.periodicY();
@@ -76,6 +80,8 @@ struct VelocityVerlet {
         double const* __restrict__ const im = p.invMass.data();
         double const* __restrict__ const ii = p.invInertia.data();
         std::uint8_t const* __restrict__ const fixed = p.fixed.data();
+        auto const image = box.displacement();
+        double largest = 0.0;
         for (Index i = begin; i < (end < 0 ? n : end); ++i) {
             Index const a = 3 * i;
             if (fixed[i] == 0) {
@@ -99,11 +105,13 @@ struct VelocityVerlet {
             }
             if (px && (x[a] < 0.0 || x[a] >= lx)) x[a] -= lx * std::floor(x[a] / lx);
             if (py && (x[a + 1] < 0.0 || x[a + 1] >= ly)) x[a + 1] -= ly * std::floor(x[a + 1] / ly);
+            if (reference != nullptr) largest = std::max(largest, image.squared(x + a, reference + a));
             for (int d = 0; d < 3; ++d) {
                 f[a + d] = 0.0;
                 t[a + d] = 0.0;
             }
         }
+        return largest;
     }
 
     /// The last pass of a step, fused (TimeLoop): F += m g on the mobile grains, then secondHalf;

@@ -617,9 +617,10 @@ PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::Pair
 ///
 /// Threads (OpenMP): the rows are cut into one contiguous block per thread with about equal
 /// numbers of pairs (VerletList::partition, fixed at each rebuild). A thread writes the forces on
-/// its own rows' grains directly and those on later grains into its own spill arrays; the spills
-/// are added in thread order after the loop. The result depends only on the thread count, never
-/// on timing; on one thread there is no spill and the sums are those of a single pass.
+/// its own rows' grains directly and those on later grains into its own spill arrays; after the
+/// loop each thread adds the earlier threads' spills onto its own grains, in thread order. The
+/// result depends only on the thread count, never on timing; on one thread there is no spill and
+/// the sums are those of a single pass.
 template <class Law>
 PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleArrays& p, Box const& box,
                                      Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity,
@@ -637,37 +638,48 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
                                 constants);
     }
     auto& blocks = list.partition();
+    auto const evaluate = [&](int t) {
+        auto& b = blocks[static_cast<std::size_t>(t)];
+        std::fill(b.spillForce.begin(), b.spillForce.end(), 0.0);
+        std::fill(b.spillTorque.begin(), b.spillTorque.end(), 0.0);
+        b.statistics = detail::pairRows(law,
+                                        detail::Rows{list, p, image, velocity, angularVelocity, dt, record, b.rowBegin, b.rowEnd,
+                                                     b.rowEnd, b.spillForce.data(), b.spillTorque.data()},
+                                        constants);
+    };
+    // The spills of the earlier blocks that fall on block `owner`'s grains, in block order: each
+    // grain gets its own rows' forces first, then the earlier blocks' in order, whoever adds them.
+    auto const addSpills = [&](int owner) {
+        auto const& own = blocks[static_cast<std::size_t>(owner)];
+        double* const force = p.force.data();
+        double* const torque = p.torque.data();
+        for (int t = 0; t < owner; ++t) {
+            auto const& b = blocks[static_cast<std::size_t>(t)];
+            auto const spillEnd = b.rowEnd + static_cast<Index>(b.spillForce.size() / 3);
+            Index const lo = std::max(own.rowBegin, b.rowEnd), hi = std::min(own.rowEnd, spillEnd);
+            for (auto k = static_cast<std::size_t>(3 * (lo - b.rowEnd)); k < static_cast<std::size_t>(3 * (hi - b.rowEnd)); ++k) {
+                force[3 * static_cast<std::size_t>(b.rowEnd) + k] += b.spillForce[k];
+                torque[3 * static_cast<std::size_t>(b.rowEnd) + k] += b.spillTorque[k];
+            }
+        }
+    };
 #ifdef _OPENMP
+    // One block per thread; a team smaller than asked takes the blocks in turn. Each thread adds
+    // the spills onto its own block, so the grains' forces stay in the cache of the thread that
+    // integrates them (TimeLoop: the same blocks).
 #pragma omp parallel num_threads(threads)
-#endif
     {
-#ifdef _OPENMP
-        int const t = omp_get_thread_num();
+        int const team = omp_get_num_threads();
+        for (int t = omp_get_thread_num(); t < threads; t += team) evaluate(t);
+#pragma omp barrier
+        for (int t = omp_get_thread_num(); t < threads; t += team) addSpills(t);
+    }
 #else
-        for (int t = 0; t < threads; ++t)
+    for (int t = 0; t < threads; ++t) evaluate(t);
+    for (int t = 0; t < threads; ++t) addSpills(t);
 #endif
-        {
-            auto& b = blocks[static_cast<std::size_t>(t)];
-            std::fill(b.spillForce.begin(), b.spillForce.end(), 0.0);
-            std::fill(b.spillTorque.begin(), b.spillTorque.end(), 0.0);
-            b.statistics =
-                detail::pairRows(law,
-                                 detail::Rows{list, p, image, velocity, angularVelocity, dt, record, b.rowBegin, b.rowEnd,
-                                              b.rowEnd, b.spillForce.data(), b.spillTorque.data()},
-                                 constants);
-        }
-    }
     PairLoopStatistics stats;
-    for (int t = 0; t < threads; ++t) {
-        auto const& b = blocks[static_cast<std::size_t>(t)];
-        stats.merge(b.statistics);
-        double* const force = p.force.data() + 3 * b.rowEnd;
-        double* const torque = p.torque.data() + 3 * b.rowEnd;
-        for (std::size_t k = 0; k < b.spillForce.size(); ++k) {
-            force[k] += b.spillForce[k];
-            torque[k] += b.spillTorque[k];
-        }
-    }
+    for (int t = 0; t < threads; ++t) stats.merge(blocks[static_cast<std::size_t>(t)].statistics);
     return stats;
 }
 

@@ -112,6 +112,14 @@ public:
 
     /// True when some grain moved more than skin/2 since the last build (or none was made).
     bool needsRebuild(ParticleArrays const& p, Box const& box) const;
+    /// The same decision from the largest squared displacement since the build, where the
+    /// caller measured it in a pass of its own (TimeLoop: in the integrator's first pass, each
+    /// thread over its own grains). Box::displacement against referencePositions().
+    bool needsRebuildAfter(double largestSquaredDisplacement, Index grains) const {
+        return builds_ == 0 || referencePosition_.cols() != grains || largestSquaredDisplacement > 0.25 * skin_ * skin_;
+    }
+    /// The positions at the last build (empty before the first).
+    Eigen::Matrix3Xd const& referencePositions() const { return referencePosition_; }
 
     /// Restart: the pair states (springs, bridges) of contacts.vtp, used by the next build. Each
     /// spring is seen from the pair's first grain ids[0], as activePairs writes it.

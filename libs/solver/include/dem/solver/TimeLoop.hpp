@@ -159,14 +159,19 @@ public:
                 dampingVelocity_.resize(3, p.size());
                 dampingAngularVelocity_.resize(3, p.size());
             }
-            forEachBlock([&](Index begin, Index end) {
-                integrator_.beginStep(p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin, end);
+            // The list's rebuild check rides along: each block's largest displacement since the build.
+            auto const& reference = list_.referencePositions();
+            double const* const r = reference.cols() == p.size() ? reference.data() : nullptr;
+            blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), 0.0);
+            forEachBlock([&](Index block, Index begin, Index end) {
+                blockDisplacement_[static_cast<std::size_t>(block)] = integrator_.beginStep(
+                    p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin, end, r);
             });
         });
         timed(neighbourPhase, [&] { rebuildIfNeeded(); });
         timed(forcesPhase, [&] { computeForces(record); });
         timed(integratePhase, [&] {
-            forEachBlock([&](Index begin, Index end) {
+            forEachBlock([&](Index, Index begin, Index end) {
                 integrator_.endStep(p, dt, scene_.gravity.acceleration, begin, end);  // gravity, then secondHalf
             });
             if constexpr (Walls::active) walls_.move(dt);
@@ -251,32 +256,42 @@ private:
         times_.seconds[phase] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
 
-    /// f(begin, end) over the grains, cut as the pair loop's rows are (VerletList::partition): with
-    /// several threads each takes its own block, so a thread integrates the grains whose forces
-    /// it summed, and they stay in its cache. A per-grain pass gives the same bits on any cut.
+    /// f(block, begin, end) over the grains, cut as the pair loop's rows are (VerletList::partition):
+    /// with several threads each takes its own block, so a thread integrates the grains whose
+    /// forces it summed, and they stay in its cache. A per-grain pass gives the same bits on any cut.
+    /// One block (0) over all grains when the partition does not fit them (before the first build).
     template <class F>
     void forEachBlock(F&& f) {
         auto const& blocks = list_.partition();
         Index const n = scene_.particles.size();
         int const threads = static_cast<int>(blocks.size());
         if (threads <= 1 || blocks.back().rowEnd != n) {
-            f(Index{0}, n);
+            f(Index{0}, Index{0}, n);
             return;
         }
 #ifdef _OPENMP
 #pragma omp parallel num_threads(threads)
         {
-            auto const& b = blocks[static_cast<std::size_t>(omp_get_thread_num())];
-            f(b.rowBegin, b.rowEnd);
+            // A team smaller than asked takes the blocks in turn (computePairForces does the same).
+            for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {
+                auto const& b = blocks[static_cast<std::size_t>(t)];
+                f(Index{t}, b.rowBegin, b.rowEnd);
+            }
         }
 #else
-        for (auto const& b : blocks) f(b.rowBegin, b.rowEnd);
+        for (int t = 0; t < threads; ++t) {
+            auto const& b = blocks[static_cast<std::size_t>(t)];
+            f(Index{t}, b.rowBegin, b.rowEnd);
+        }
 #endif
     }
 
     void rebuildIfNeeded() {
         auto& p = scene_.particles;
-        if (rebuildNext_ || list_.needsRebuild(p, scene_.box)) {
+        // The largest squared displacement of the step's first pass (0 before any: a first build).
+        double largest = 0.0;
+        for (double const d : blockDisplacement_) largest = std::max(largest, d);
+        if (rebuildNext_ || list_.needsRebuildAfter(largest, p.size())) {
             // Grains sorted in space at every rebuild (a function of positions and ids only, so a
             // restart, which rebuilds at the same steps, sorts the same way); the dashpot
             // velocities move with them.
@@ -324,7 +339,7 @@ private:
         if constexpr (Law::hasCohesion) {
             if (constantsBuild_ == list_.buildCount()) return;
             pairConstants_.resize(list_.pairCount());
-            forEachBlock([&](Index begin, Index end) {
+            forEachBlock([&](Index, Index begin, Index end) {
                 neighbour::fillPairConstants(law_, list_, scene_.particles, pairConstants_, begin, end);
             });
             constantsBuild_ = list_.buildCount();
@@ -439,6 +454,7 @@ private:
     Eigen::Matrix3Xd dampingVelocity_;
     Eigen::Matrix3Xd dampingAngularVelocity_;
     Eigen::Matrix3Xd scratch_;
+    std::vector<double> blockDisplacement_;  ///< each block's largest squared displacement since the build (beginStep)
     std::vector<Index> order_;
     std::vector<typename Law::PairConstants> pairConstants_;
     long long constantsBuild_ = -1;
