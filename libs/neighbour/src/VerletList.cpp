@@ -1,7 +1,6 @@
 #include "dem/neighbour/VerletList.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -165,7 +164,7 @@ void VerletList::sortAndBuild(ParticleArrays& p, Box const& box, std::vector<Ind
 bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
     if (builds_ == 0 || referencePosition_.cols() != p.position.cols()) return true;
     // The largest displacement since the build (Box::displacement), in blocks that the compiler vectorises.
-    double const limit2 = 0.25 * skin_ * skin_;
+    double const limit2 = rebuildLimit2();
     auto const image = box.displacement();
     double const* const x = p.position.data();
     double const* const r = referencePosition_.data();

@@ -116,7 +116,7 @@ public:
     /// caller measured it in a pass of its own (TimeLoop: in the integrator's first pass, each
     /// thread over its own grains). Box::displacement against referencePositions().
     bool needsRebuildAfter(double largestSquaredDisplacement, Index grains) const {
-        return builds_ == 0 || referencePosition_.cols() != grains || largestSquaredDisplacement > 0.25 * skin_ * skin_;
+        return builds_ == 0 || referencePosition_.cols() != grains || largestSquaredDisplacement > rebuildLimit2();
     }
     /// The positions at the last build (empty before the first).
     Eigen::Matrix3Xd const& referencePositions() const { return referencePosition_; }
@@ -172,6 +172,8 @@ private:
     int requestedThreads_ = 0;
     std::vector<RowBlock> blocks_;
     void partitionRows();
+    /// A grain may move skin/2 between builds: the square of that.
+    double rebuildLimit2() const { return 0.25 * skin_ * skin_; }
 };
 
 }  // namespace dem::neighbour
