@@ -35,9 +35,9 @@ namespace post = dem::post;
 
 constexpr char const* application = "steadyState";
 
-std::string number(double value) {
+std::string number(double value, char const* format = "%.4g") {
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.4g", value);
+    std::snprintf(buffer, sizeof buffer, format, value);
     return buffer;
 }
 
@@ -180,7 +180,8 @@ int run(int argc, char* argv[]) {
         post::runPlotScript(application, "steadyState.gp",
                             {energyFile.string(), (folder / "windows.dat").string(),
                              fs::exists(boundaryFile) ? boundaryFile.string() : "", folder.string(),
-                             result.steady() ? number(result.startOf(result.steadyWindow)) : ""},
+                             result.steady() ? number(result.startOf(result.steadyWindow)) : "",
+                             std::isfinite(result.averagedKETrend) ? number(result.averageFrom, "%.17g") : ""},
                             log);
     }
     return 0;

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -146,6 +147,16 @@ TEST(AnalysisTools, SteadyStateFindsTheWindowWorkedOutByHand) {
     EXPECT_FALSE(trendReport.boolean("steady"));
     for (std::size_t k = 0; k < 7; ++k) {
         EXPECT_GT(trendWindows.rows[k][trend], 2 * trendWindows.rows[k][trendWindows.column("keTrendError")]) << k;
+    }
+
+    // -plot draws the windows and the line through the averaged ones (gnuplot's own fit).
+    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+        auto const p = runApplication("steadyState", "-case " + run.path().string() + " -plot");
+        ASSERT_EQ(p.status, 0) << p.output;
+        EXPECT_EQ(p.output.find("-plot:"), std::string::npos) << p.output;
+        EXPECT_EQ(p.output.find(".gp\" line"), std::string::npos) << p.output;  // no gnuplot error or warning
+        fs::path const png = folder / "steadyState.png";
+        EXPECT_TRUE(fs::exists(png) && fs::file_size(png) > 1000) << p.output;
     }
 }
 
