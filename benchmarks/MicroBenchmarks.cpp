@@ -1,5 +1,5 @@
 // Micro-benchmarks (Google Benchmark) of the step's kernels on a developed chute of 4,000 mobile
-// grains (ChuteScene.hpp), or on a case's state (DEM_BENCH_DRY_CASE, DEM_BENCH_WET_CASE): the dry and the wet pair kernel, the neighbour rebuild, the
+// grains (ChuteScene.hpp), or on a case's state (DEM_BENCH_DRY_CASE, DEM_BENCH_WET_CASE): the dry and the wet pair kernel, the neighbour rebuild (as given and sorted in space), the
 // integrator, and one whole step. Items per second are listed pairs (kernels, rebuild) or grains
 // (integrator, step). Not a test: run by hand, e.g.
 //   build/benchmarks/microBenchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only
@@ -81,6 +81,21 @@ void rebuild(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<long long>(list.pairCount()));
 }
 
+/// The rebuild of the time loop (sortGrainsInSpace): grains sorted by cell, then listed.
+void sortedRebuild(benchmark::State& state) {
+    solver::Scene s = developed<contact::WetContact>();
+    auto const law = bench::paperLaw<contact::WetContact>();
+    neighbour::VerletList list(law.reach(), bench::skin);
+    list.seedHistory(s.history);
+    std::vector<Index> order;
+    list.sortAndBuild(s.particles, s.box, order);
+    for (auto _ : state) {
+        list.sortAndBuild(s.particles, s.box, order);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long long>(list.pairCount()));
+}
+
 void integrator(benchmark::State& state) {
     solver::Scene s = developed<contact::DryContact>();
     auto& p = s.particles;
@@ -148,6 +163,7 @@ void wholeStep(benchmark::State& state) {
 BENCHMARK(pairKernel<dem::contact::DryContact>)->Name("pairKernel/dry")->Unit(benchmark::kMicrosecond);
 BENCHMARK(pairKernel<dem::contact::WetContact>)->Name("pairKernel/wet")->Unit(benchmark::kMicrosecond);
 BENCHMARK(rebuild)->Name("neighbourRebuild/wet")->Unit(benchmark::kMicrosecond);
+BENCHMARK(sortedRebuild)->Name("neighbourRebuild/wetSorted")->Unit(benchmark::kMicrosecond);
 BENCHMARK(integrator)->Name("integrator/separate")->Unit(benchmark::kMicrosecond);
 BENCHMARK(integratorFused)->Name("integrator/fused")->Unit(benchmark::kMicrosecond);
 BENCHMARK(wholeStep<dem::contact::DryContact>)->Name("step/dry")->Unit(benchmark::kMicrosecond);

@@ -167,6 +167,31 @@ TEST(VerletList, BridgedPairsAreListedOutToTheReach) {
     EXPECT_EQ(bridges, bridged.size() - beyond) << "every bridge within reach + skin carried over";
 }
 
+TEST(VerletList, UnwrappedGrainsArePairedByTheirNearestImage) {
+    // The build takes the nearest image by compare and subtract while the grains span less than
+    // 1.5 periods, and by Box::minimumImage beyond: grains moved out of the box by whole periods
+    // (within 1.5 periods; then some by -2 and +3 periods) are listed as the wrapped ones are.
+    std::mt19937 rng(20261214);
+    Box const box = periodicBox(4.05, 3.3);
+    auto const wrapped = randomGrains(150, box.periodX, box.periodY, 6e-3, 0.3, rng);
+    VerletList reference(reach, skin);
+    reference.build(wrapped, box);
+    auto const expected = listed(reference, wrapped);
+    ASSERT_EQ(expected, oracle(wrapped, box));
+    for (int far = 0; far < 2; ++far) {
+        auto p = wrapped;
+        for (Index i = 0; i < p.size(); ++i) {
+            if (p.position(0, i) < 0.2 * box.periodX) p.position(0, i) += box.periodX;
+            if (p.position(1, i) > 0.7 * box.periodY) p.position(1, i) -= box.periodY;
+            if (far == 1 && i % 7 == 0) p.position(0, i) -= 2 * box.periodX;
+            if (far == 1 && i % 11 == 0) p.position(1, i) += 3 * box.periodY;
+        }
+        VerletList list(reach, skin);
+        list.build(p, box);
+        EXPECT_EQ(listed(list, p), expected) << (far ? "beyond 1.5 periods" : "within 1.5 periods");
+    }
+}
+
 TEST(VerletList, GrainsAcrossThePeriodicSeamArePaired) {
     // Two grains on either side of the seam in x and in y: nearest images 0.03 mm apart (within the skin).
     Box const box = periodicBox(5, 4);

@@ -56,22 +56,39 @@ void VerletList::build(ParticleArrays const& p, Box const& box) {
     neighbours_.clear();
     states_.clear();
     std::array<int, 27> stencil{};
+    int stencilCell = -1, count = 0;
     auto const& start = cells_.cellStart();
     auto const& grains = cells_.cellGrains();
+    // The nearest image by compare and subtract (Box::displacement), equal to Box::minimumImage
+    // without its divisions while no two grains are 1.5 periods apart: so for wrapped grains (the
+    // time loop wraps them every step); others take minimumImage.
+    auto const image = box.displacement();
+    double const* const x = p.position.data();
+    bool compact = true;
+    if (n > 0) {
+        Eigen::Vector3d const span = p.position.rowwise().maxCoeff() - p.position.rowwise().minCoeff();
+        compact = (!box.periodicX() || span.x() < 1.5 * box.periodX) && (!box.periodicY() || span.y() < 1.5 * box.periodY);
+    }
     for (Index i = 0; i < n; ++i) {
-        Eigen::Vector3d const xi = p.position.col(i);
         double const ri = p.radius[i];
         bool const fixedI = p.fixed[static_cast<std::size_t>(i)] != 0;
-        int const count = cells_.neighbourCells(cells_.cellOf(i), stencil);
+        // Grains sorted in space come cell by cell: the stencil of the last cell serves again.
+        if (int const c = cells_.cellOf(i); c != stencilCell) {
+            count = cells_.neighbourCells(c, stencil);
+            stencilCell = c;
+        }
         for (int s = 0; s < count; ++s) {
             auto const c = static_cast<std::size_t>(stencil[static_cast<std::size_t>(s)]);
-            for (auto q = start[c]; q < start[c + 1]; ++q) {
+            // A cell lists its grains in increasing index: from its last down to the first j <= i
+            // (for grains sorted in space, whole cells before i's are passed over).
+            for (auto q = start[c + 1] - 1; q >= start[c]; --q) {
                 auto const j = grains[static_cast<std::size_t>(q)];
-                if (j <= i) continue;
+                if (j <= i) break;
                 if (fixedI && p.fixed[static_cast<std::size_t>(j)] != 0) continue;  // base-base pairs never evaluated
                 // Within R_i + R_j + skin, or a bridge joins the pair and it is within reach more.
                 double const near = ri + p.radius[j] + skin_, far = near + reach_;
-                double const d2 = box.minimumImage(xi - p.position.col(j)).squaredNorm();
+                double const d2 = compact ? image.squared(x + 3 * i, x + 3 * static_cast<Index>(j))
+                                          : box.minimumImage(p.position.col(i) - p.position.col(j)).squaredNorm();
                 bool listed = d2 < near * near;
                 if (!listed && d2 < far * far && !seeded_.empty()) {
                     auto const it = seeded_.find(PairKey(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]));

@@ -20,7 +20,8 @@ public:
     std::array<int, 3> const& dimensions() const { return dims_; }
     int cellCount() const { return dims_[0] * dims_[1] * dims_[2]; }
 
-    /// Grains in cell c: indices cellGrains()[cellStart()[c] .. cellStart()[c+1]).
+    /// Grains in cell c: indices cellGrains()[cellStart()[c] .. cellStart()[c+1]), in increasing
+    /// index (VerletList::build relies on it).
     std::vector<std::int32_t> const& cellStart() const { return start_; }
     std::vector<std::int32_t> const& cellGrains() const { return grains_; }
     int cellOf(Index i) const { return cell_[static_cast<std::size_t>(i)]; }
