@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Run tutorials/<name>/Allrun -test in a fresh copy and check what it leaves: every log without an
-# error, the time folders listed in particles.pvd, the Allclean that empties the case again.
+# error, the time folders listed in particles.pvd, Allrun -analyse where it has one (the same
+# comparison table again), the Allclean that empties the case again.
 set -u
 project="$1"
 name="$2"
@@ -28,6 +29,17 @@ for pvd in $pvds; do
         [ -s "$dir/$folder/particles.vtp" ] || { echo "FAIL: $pvd lists $folder, which has no particles.vtp"; status=1; }
     done
 done
+# A tutorial whose Allrun takes -analyse redoes its analysis on the runs it left: the same table.
+if grep -q '^#   ./Allrun -analyse' Allrun; then
+    table=$(find . -path '*comparison/paperComparison.dat' | head -n 1)
+    [ -n "$table" ] && cp "$table" "$work/table.before"
+    if ! ./Allrun -analyse > "$work/analyse.log" 2>&1; then
+        echo "FAIL: tutorials/$name/Allrun -analyse failed"; tail -n 20 "$work/analyse.log"; status=1
+    elif [ -z "$table" ] || ! cmp -s "$table" "$work/table.before"; then
+        echo "FAIL: tutorials/$name/Allrun -analyse did not give the same $table again"; status=1
+    fi
+    if ./Allrun -analyse -test > /dev/null 2>&1; then echo "FAIL: Allrun -analyse -test was accepted"; status=1; fi
+fi
 ./Allclean
 [ -z "$(find . -name particles.pvd -o -name postProcessing)" ] || { echo "FAIL: Allclean left output behind"; status=1; }
 [ $status -eq 0 ] && echo "ok - tutorials/$name/Allrun -test"
