@@ -321,6 +321,66 @@ TEST(VerletList, PairStateCarriedOverByGrainIdAcrossRebuildAndReorder) {
     EXPECT_EQ(listed(list, p), stillListed);
 }
 
+TEST(VerletList, SortAndBuildCarriesTheStatesAndTheListIsTheSameOnAnyNumberOfThreads) {
+    // sortAndBuild carries the states over through its permutation (no map by ids), and the
+    // rows are listed in blocks, one per thread, joined in order: the same list, partners and
+    // states on 1, 2 and 3 threads, before and after the sort.
+    std::mt19937 rng(12);
+    Box const box = periodicBox(9, 8);
+    auto const start = randomGrains(900, box.periodX, box.periodY, 5e-3, 0.2, rng);
+    std::normal_distribution<double> jitter(0.0, 0.2 * skin);
+    std::vector<Vector3d> moves;
+    for (Index i = 0; i < start.size(); ++i) moves.emplace_back(jitter(rng), jitter(rng), jitter(rng));
+    struct Lists {
+        std::vector<std::int32_t> offsets, neighbours;
+        std::vector<contact::PairState> states;
+    };
+    auto const snapshot = [](VerletList const& l) { return Lists{l.offsets(), l.neighbours(), l.states()}; };
+    std::vector<Lists> built, sorted;
+    for (int threads : {1, 2, 3}) {
+        auto p = start;
+        VerletList list(reach, skin);
+        list.setThreads(threads);
+        list.build(p, box);
+        built.push_back(snapshot(list));
+        assignStates(list, p);
+        auto const before = listed(list, p);
+        std::set<IdPair> bridged;
+        list.forEachPair([&](Index i, Index j, std::size_t k) {
+            if (list.states()[k].bridge != 0) bridged.insert(key(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]));
+        });
+        for (Index i = 0; i < p.size(); ++i) {
+            if (p.fixed[static_cast<std::size_t>(i)] == 0) p.position.col(i) = box.wrap(p.position.col(i) + moves[static_cast<std::size_t>(i)]);
+        }
+        std::vector<Index> order;
+        list.sortAndBuild(p, box, order);
+        sorted.push_back(snapshot(list));
+        auto const after = listed(list, p);
+        EXPECT_FALSE(bridged.empty());
+        EXPECT_EQ(after, oracle(p, box, bridged)) << threads << " threads: the bridged pairs out to the reach";
+        std::set<IdPair> withHistory;
+        std::set_intersection(before.begin(), before.end(), after.begin(), after.end(), std::inserter(withHistory, withHistory.begin()));
+        expectStates(list, p, withHistory, threads == 1 ? "sorted, 1 thread" : "sorted, several threads");
+        EXPECT_NE(std::vector<Index>(order.begin(), order.begin() + 50), [] {
+            std::vector<Index> identity(50);
+            std::iota(identity.begin(), identity.end(), Index{0});
+            return identity;
+        }()) << "the sort must move grains";
+    }
+    for (std::size_t t = 1; t < built.size(); ++t) {
+        EXPECT_EQ(built[t].offsets, built[0].offsets) << t + 1 << " threads";
+        EXPECT_EQ(built[t].neighbours, built[0].neighbours) << t + 1 << " threads";
+        EXPECT_EQ(sorted[t].offsets, sorted[0].offsets) << t + 1 << " threads, sorted";
+        EXPECT_EQ(sorted[t].neighbours, sorted[0].neighbours) << t + 1 << " threads, sorted";
+        ASSERT_EQ(sorted[t].states.size(), sorted[0].states.size());
+        for (std::size_t k = 0; k < sorted[0].states.size(); ++k) {
+            EXPECT_EQ(sorted[t].states[k].tangentialSpring, sorted[0].states[k].tangentialSpring) << k;
+            EXPECT_EQ(sorted[t].states[k].bridge, sorted[0].states[k].bridge) << k;
+            EXPECT_EQ(sorted[t].states[k].contact, sorted[0].states[k].contact) << k;
+        }
+    }
+}
+
 TEST(VerletList, SeededHistoryFollowsTheIdsOfEachContact) {
     // A restart gives pairs as (ids[0], ids[1]) with the spring seen from ids[0] (the order
     // activePairs writes: row grain first). The list may hold the pair either way round.

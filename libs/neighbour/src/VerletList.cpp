@@ -1,6 +1,8 @@
 #include "dem/neighbour/VerletList.hpp"
 
 #include <algorithm>
+#include <array>
+#include <optional>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -36,95 +38,182 @@ void VerletList::seedHistory(ContactArrays const& contacts) {
     }
 }
 
-void VerletList::build(ParticleArrays const& p, Box const& box) {
-    // Collect the state of every active pair of the old list, by grain ids.
-    for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
-        for (auto k = offsets_[i]; k < offsets_[i + 1]; ++k) {
-            auto const& s = states_[static_cast<std::size_t>(k)];
-            if (!s.active()) continue;
-            GrainId const idI = builtIds_[i], idJ = builtIds_[static_cast<std::size_t>(neighbours_[static_cast<std::size_t>(k)])];
-            seeded_[PairKey(idI, idJ)] = fromLowerId(s, idI, idJ);
+void VerletList::build(ParticleArrays const& p, Box const& box) { buildFrom(p, box, nullptr); }
+
+namespace {
+/// Threads for one build: those asked for, or OpenMP's maximum for scenes of a few thousand grains.
+int buildThreads(int requested, Index grains) {
+#ifdef _OPENMP
+    int const threads = requested > 0 ? requested : (grains >= 4096 ? omp_get_max_threads() : 1);
+    return std::max(1, std::min<int>(threads, static_cast<int>(std::max<Index>(1, grains / 64))));
+#else
+    (void)requested;
+    (void)grains;
+    return 1;
+#endif
+}
+}  // namespace
+
+void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<Index> const* order) {
+    Index const n = p.size();
+    // The old list, by the grains' indices before this build: the new grain k was old grain
+    // order[k] (sortAndBuild) or k. Its states carry over directly when the grains are the same
+    // ones; else (a restart's seeds, grains added or removed) through the map by grain ids.
+    std::vector<std::int32_t> oldOffsets = std::move(offsets_), oldNeighbours = std::move(neighbours_);
+    std::vector<contact::PairState> oldStates = std::move(states_);
+    offsets_ = {};
+    neighbours_ = {};
+    states_ = {};
+    bool direct = seeded_.empty() && static_cast<Index>(builtIds_.size()) == n && static_cast<Index>(oldOffsets.size()) == n + 1;
+    for (Index k = 0; direct && k < n; ++k) {
+        direct = builtIds_[static_cast<std::size_t>(order != nullptr ? (*order)[static_cast<std::size_t>(k)] : k)] ==
+                 p.id[static_cast<std::size_t>(k)];
+    }
+    if (!direct) {
+        for (std::size_t i = 0; i + 1 < oldOffsets.size(); ++i) {
+            for (auto k = oldOffsets[i]; k < oldOffsets[i + 1]; ++k) {
+                auto const& s = oldStates[static_cast<std::size_t>(k)];
+                if (!s.active()) continue;
+                GrainId const idI = builtIds_[i], idJ = builtIds_[static_cast<std::size_t>(oldNeighbours[static_cast<std::size_t>(k)])];
+                seeded_[PairKey(idI, idJ)] = fromLowerId(s, idI, idJ);
+            }
         }
     }
+    // The state an active pair (i, j) had before this build, seen from i; nullopt for none.
+    auto const carried = [&](Index i, Index j) -> std::optional<contact::PairState> {
+        if (direct) {
+            Index const a = order != nullptr ? (*order)[static_cast<std::size_t>(i)] : i;
+            Index const b = order != nullptr ? (*order)[static_cast<std::size_t>(j)] : j;
+            Index const row = std::min(a, b);
+            auto const first = oldNeighbours.begin() + oldOffsets[static_cast<std::size_t>(row)];
+            auto const last = oldNeighbours.begin() + oldOffsets[static_cast<std::size_t>(row) + 1];
+            auto const at = std::lower_bound(first, last, static_cast<std::int32_t>(std::max(a, b)));
+            if (at == last || *at != std::max(a, b)) return std::nullopt;
+            contact::PairState s = oldStates[static_cast<std::size_t>(at - oldNeighbours.begin())];
+            if (!s.active()) return std::nullopt;
+            if (a > b) s.tangentialSpring = -s.tangentialSpring;  // the old row grain is j
+            return s;
+        }
+        if (seeded_.empty()) return std::nullopt;
+        GrainId const idI = p.id[static_cast<std::size_t>(i)], idJ = p.id[static_cast<std::size_t>(j)];
+        auto const it = seeded_.find(PairKey(idI, idJ));
+        if (it == seeded_.end()) return std::nullopt;
+        return fromLowerId(it->second, idI, idJ);
+    };
 
-    Index const n = p.size();
     double const maxRadius = n > 0 ? p.radius.maxCoeff() : 0.0;
     double const cellSize = 2.0 * maxRadius + reach_ + skin_;
     cells_.build(p, box, cellSize);
-
-    offsets_.assign(static_cast<std::size_t>(n) + 1, 0);
-    neighbours_.clear();
-    states_.clear();
-    std::array<int, 27> stencil{};
-    int stencilCell = -1, count = 0;
-    auto const& start = cells_.cellStart();
-    auto const& grains = cells_.cellGrains();
     // The nearest image by compare and subtract (Box::displacement), equal to Box::minimumImage
     // without its divisions while no two grains are 1.5 periods apart: so for wrapped grains (the
     // time loop wraps them every step); others take minimumImage.
     auto const image = box.displacement();
-    double const* const x = p.position.data();
     bool compact = true;
     if (n > 0) {
         Eigen::Vector3d const span = p.position.rowwise().maxCoeff() - p.position.rowwise().minCoeff();
         compact = (!box.periodicX() || span.x() < 1.5 * box.periodX) && (!box.periodicY() || span.y() < 1.5 * box.periodY);
     }
-    for (Index i = 0; i < n; ++i) {
-        double const ri = p.radius[i];
-        bool const fixedI = p.fixed[static_cast<std::size_t>(i)] != 0;
-        // Grains sorted in space come cell by cell: the stencil of the last cell serves again.
-        if (int const c = cells_.cellOf(i); c != stencilCell) {
-            count = cells_.neighbourCells(c, stencil);
-            stencilCell = c;
-        }
-        for (int s = 0; s < count; ++s) {
-            auto const c = static_cast<std::size_t>(stencil[static_cast<std::size_t>(s)]);
-            // A cell lists its grains in increasing index: from its last down to the first j <= i
-            // (for grains sorted in space, whole cells before i's are passed over).
-            for (auto q = start[c + 1] - 1; q >= start[c]; --q) {
-                auto const j = grains[static_cast<std::size_t>(q)];
-                if (j <= i) break;
-                if (fixedI && p.fixed[static_cast<std::size_t>(j)] != 0) continue;  // base-base pairs never evaluated
-                // Within R_i + R_j + skin, or a bridge joins the pair and it is within reach more.
-                double const near = ri + p.radius[j] + skin_, far = near + reach_;
-                double const d2 = compact ? image.squared(x + 3 * i, x + 3 * static_cast<Index>(j))
-                                          : box.minimumImage(p.position.col(i) - p.position.col(j)).squaredNorm();
-                bool listed = d2 < near * near;
-                if (!listed && d2 < far * far && !seeded_.empty()) {
-                    auto const it = seeded_.find(PairKey(p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]));
-                    listed = it != seeded_.end() && it->second.bridge != 0;
-                }
-                if (listed) neighbours_.push_back(j);
-            }
-        }
-        offsets_[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(neighbours_.size());
-    }
 
-    // Partners of each row in increasing index, so the list depends only on the positions and bridges.
-    states_.resize(neighbours_.size());
-    for (Index i = 0; i < n; ++i) {
-        auto const b = neighbours_.begin() + offsets_[static_cast<std::size_t>(i)];
-        auto const e = neighbours_.begin() + offsets_[static_cast<std::size_t>(i) + 1];
-        std::sort(b, e);
-    }
+    // Rows [begin, end) into `out`, row lengths into offsets_[i + 1]; partners unsorted.
+    auto const listRows = [&](Index begin, Index end, std::vector<std::int32_t>& out) {
+        out.clear();
+        std::array<int, 27> stencil{};
+        int stencilCell = -1, count = 0;
+        auto const& start = cells_.cellStart();
+        auto const& grains = cells_.cellGrains();
+        double const* const x = p.position.data();
+        for (Index i = begin; i < end; ++i) {
+            double const ri = p.radius[i];
+            bool const fixedI = p.fixed[static_cast<std::size_t>(i)] != 0;
+            // Grains sorted in space come cell by cell: the stencil of the last cell serves again.
+            if (int const c = cells_.cellOf(i); c != stencilCell) {
+                count = cells_.neighbourCells(c, stencil);
+                stencilCell = c;
+            }
+            auto const rowStart = out.size();
+            for (int s = 0; s < count; ++s) {
+                auto const c = static_cast<std::size_t>(stencil[static_cast<std::size_t>(s)]);
+                // A cell lists its grains in increasing index: from its last down to the first j <= i
+                // (for grains sorted in space, whole cells before i's are passed over).
+                for (auto q = start[c + 1] - 1; q >= start[c]; --q) {
+                    auto const j = grains[static_cast<std::size_t>(q)];
+                    if (j <= i) break;
+                    if (fixedI && p.fixed[static_cast<std::size_t>(j)] != 0) continue;  // base-base pairs never evaluated
+                    // Within R_i + R_j + skin, or a bridge joins the pair and it is within reach more.
+                    double const near = ri + p.radius[j] + skin_, far = near + reach_;
+                    double const d2 = compact ? image.squared(x + 3 * i, x + 3 * static_cast<Index>(j))
+                                              : box.minimumImage(p.position.col(i) - p.position.col(j)).squaredNorm();
+                    bool listed = d2 < near * near;
+                    if (!listed && d2 < far * far) {
+                        auto const s0 = carried(i, j);
+                        listed = s0 && s0->bridge != 0;
+                    }
+                    if (listed) out.push_back(j);
+                }
+            }
+            offsets_[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(out.size() - rowStart);
+        }
+    };
+    // Rows [begin, end) after offsets_ holds their starts: partners in increasing index (so the
+    // list depends only on the positions and bridges), their row grains, the carried states.
+    auto const finishRows = [&](Index begin, Index end) {
+        for (Index i = begin; i < end; ++i) {
+            auto const b = offsets_[static_cast<std::size_t>(i)], e = offsets_[static_cast<std::size_t>(i) + 1];
+            std::sort(neighbours_.begin() + b, neighbours_.begin() + e);
 #ifdef DEM_PAIR_SCAN_AVX512
-    rows_.resize(neighbours_.size());
-    for (Index i = 0; i < n; ++i) {
-        std::fill(rows_.begin() + offsets_[static_cast<std::size_t>(i)], rows_.begin() + offsets_[static_cast<std::size_t>(i) + 1],
-                  static_cast<std::int32_t>(i));
-    }
+            std::fill(rows_.begin() + b, rows_.begin() + e, static_cast<std::int32_t>(i));
 #endif
-    if (!seeded_.empty()) {
-        for (Index i = 0; i < n; ++i) {
-            for (auto k = offsets_[static_cast<std::size_t>(i)]; k < offsets_[static_cast<std::size_t>(i) + 1]; ++k) {
-                auto const j = neighbours_[static_cast<std::size_t>(k)];
-                GrainId const idI = p.id[static_cast<std::size_t>(i)], idJ = p.id[static_cast<std::size_t>(j)];
-                auto const it = seeded_.find(PairKey(idI, idJ));
-                if (it != seeded_.end()) states_[static_cast<std::size_t>(k)] = fromLowerId(it->second, idI, idJ);
+            for (auto k = b; k < e; ++k) {
+                if (auto const s = carried(i, neighbours_[static_cast<std::size_t>(k)])) states_[static_cast<std::size_t>(k)] = *s;
             }
         }
-        seeded_.clear();
+    };
+
+    // Each thread lists a contiguous block of rows on its own; the blocks are joined in order,
+    // so the list is the same on any number of threads.
+    int const threads = buildThreads(requestedThreads_, n);
+    rowScratch_.resize(static_cast<std::size_t>(threads));
+    offsets_.assign(static_cast<std::size_t>(n) + 1, 0);
+    auto const blockBegin = [&](int t) { return n * t / threads; };
+    auto const join = [&] {
+        for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) offsets_[i + 1] += offsets_[i];
+        neighbours_.resize(static_cast<std::size_t>(offsets_.back()));
+        states_.assign(neighbours_.size(), contact::PairState{});
+#ifdef DEM_PAIR_SCAN_AVX512
+        rows_.resize(neighbours_.size());
+#else
+        rows_.clear();
+#endif
+    };
+    auto const place = [&](int t) {
+        auto const& mine = rowScratch_[static_cast<std::size_t>(t)];
+        std::copy(mine.begin(), mine.end(), neighbours_.begin() + offsets_[static_cast<std::size_t>(blockBegin(t))]);
+    };
+#ifdef _OPENMP
+    if (threads > 1) {
+#pragma omp parallel num_threads(threads)
+        {
+            int const team = omp_get_num_threads();
+            for (int t = omp_get_thread_num(); t < threads; t += team) listRows(blockBegin(t), blockBegin(t + 1), rowScratch_[static_cast<std::size_t>(t)]);
+#pragma omp barrier
+#pragma omp single
+            join();
+            for (int t = omp_get_thread_num(); t < threads; t += team) {
+                place(t);
+                finishRows(blockBegin(t), blockBegin(t + 1));
+            }
+        }
+    } else
+#endif
+    {
+        for (int t = 0; t < threads; ++t) listRows(blockBegin(t), blockBegin(t + 1), rowScratch_[static_cast<std::size_t>(t)]);
+        join();
+        for (int t = 0; t < threads; ++t) {
+            place(t);
+            finishRows(blockBegin(t), blockBegin(t + 1));
+        }
     }
+    seeded_.clear();
     referencePosition_ = p.position;
     builtIds_ = p.id;
     ++builds_;
@@ -175,7 +264,7 @@ void VerletList::sortAndBuild(ParticleArrays& p, Box const& box, std::vector<Ind
                   [&](Index a, Index b) { return p.id[static_cast<std::size_t>(a)] < p.id[static_cast<std::size_t>(b)]; });
     }
     p.reorder(order);
-    build(p, box);
+    buildFrom(p, box, &order);
 }
 
 bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
@@ -199,6 +288,7 @@ bool VerletList::needsRebuild(ParticleArrays const& p, Box const& box) const {
 std::size_t VerletList::workspaceBytes() const {
     std::size_t spill = 0;
     for (auto const& b : blocks_) spill += (b.spillForce.capacity() + b.spillTorque.capacity()) * sizeof(double);
+    for (auto const& r : rowScratch_) spill += r.capacity() * sizeof(std::int32_t);
     return rows_.capacity() * sizeof(std::int32_t) + static_cast<std::size_t>(referencePosition_.size()) * sizeof(double) +
            builtIds_.capacity() * sizeof(GrainId) + cells_.bytes() + spill;
 }

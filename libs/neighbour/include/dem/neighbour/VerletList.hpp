@@ -171,6 +171,8 @@ private:
     long long builds_ = 0;
     int requestedThreads_ = 0;
     std::vector<RowBlock> blocks_;
+    std::vector<std::vector<std::int32_t>> rowScratch_;  ///< each build thread's partners, joined in order
+    void buildFrom(ParticleArrays const& p, Box const& box, std::vector<Index> const* order);
     void partitionRows();
     /// A grain may move skin/2 between builds: the square of that.
     double rebuildLimit2() const { return 0.25 * skin_ * skin_; }
