@@ -27,6 +27,12 @@ if(DEM_NATIVE)
   check_cxx_compiler_flag(-march=native DEM_HAVE_MARCH_NATIVE)
   if(DEM_HAVE_MARCH_NATIVE)
     add_compile_options(-march=native)
+    # GCC 12's AVX-512 intrinsics start from _mm512_undefined_*(), which its -Wmaybe-uninitialized
+    # reports once they are inlined (in Eigen's reductions and the pair loop's scan): false
+    # positives inside the compiler's own header: 427 of the tuned build's 428 warnings.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      add_compile_options(-Wno-maybe-uninitialized)
+    endif()
   else()
     message(STATUS "DEM_NATIVE: the compiler does not take -march=native; building for its default target")
   endif()
