@@ -40,20 +40,6 @@ void VerletList::seedHistory(ContactArrays const& contacts) {
 
 void VerletList::build(ParticleArrays const& p, Box const& box) { buildFrom(p, box, nullptr); }
 
-namespace {
-/// Threads for one build: those asked for, or OpenMP's maximum for scenes of a few thousand grains.
-int buildThreads(int requested, Index grains) {
-#ifdef _OPENMP
-    int const threads = requested > 0 ? requested : (grains >= 4096 ? omp_get_max_threads() : 1);
-    return std::max(1, std::min<int>(threads, static_cast<int>(std::max<Index>(1, grains / 64))));
-#else
-    (void)requested;
-    (void)grains;
-    return 1;
-#endif
-}
-}  // namespace
-
 void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<Index> const* order) {
     Index const n = p.size();
     // The old list, by the grains' indices before this build: the new grain k was old grain
@@ -171,7 +157,12 @@ void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<
 
     // Each thread lists a contiguous block of rows on its own; the blocks are joined in order,
     // so the list is the same on any number of threads.
-    int const threads = buildThreads(requestedThreads_, n);
+    // As many as the pair loop: those asked for, else the count of the last partition.
+#ifdef _OPENMP
+    int const threads = requestedThreads_ > 0 ? requestedThreads_ : std::max(1, threadCount());
+#else
+    int const threads = 1;
+#endif
     rowScratch_.resize(static_cast<std::size_t>(threads));
     offsets_.assign(static_cast<std::size_t>(n) + 1, 0);
     auto const blockBegin = [&](int t) { return n * t / threads; };
