@@ -10,6 +10,10 @@
 #include <cmath>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace dem::lanes {
 
 #if defined(__AVX512F__)
@@ -31,10 +35,21 @@ inline Real load(double const* p) {
 inline void store(double* p, Real r) { std::memcpy(p, &r, sizeof r); }
 inline Real broadcast(double v) { return Real{} + v; }
 
+/// The square root of each lane, correctly rounded (IEEE 754) as std::sqrt: the same bits. With
+/// the x86 vector units, one instruction for all lanes; a loop over the lanes, which GCC 12 made two
+/// half-width square roots joined through the stack, cost the dry step 3 % (perf, full-size flow).
 inline Real sqrt(Real a) {
+#if defined(__AVX512F__)
+    return reinterpret_cast<Real>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(a)));
+#elif defined(__AVX__)
+    return reinterpret_cast<Real>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(a)));
+#elif defined(__SSE2__)
+    return reinterpret_cast<Real>(_mm_sqrt_pd(reinterpret_cast<__m128d>(a)));
+#else
     Real r;
     for (int l = 0; l < width; ++l) r[l] = std::sqrt(a[l]);
     return r;
+#endif
 }
 inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
 inline Real max(Real a, Real b) { return a > b ? a : b; }

@@ -328,6 +328,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     auto evaluate = [&] {
         auto const gather = gatherRadiiAndVelocity;
         auto const add = addForce;
+        auto const forceOnJ = forceOn;
         auto const torqueOnJ = torqueOn;
         auto* const pairStates = states;
         double const* const spin = w;
@@ -337,6 +338,18 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         // The rest of each interacting pair: radii, v_i - v_j, w_i, w_j and its history.
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
+            // The partner of the pair 8 on is fetched into the cache now (its velocities here,
+            // its force and torque for the sums): the partners are all over a block of rows, and
+            // these loads were a fifth of the loop (perf). Dry 1.045x, wet 1.02x (paired medians of
+            // 9 and 7 alternated 1,000-step runs, full-size flows, one thread); from the scan, at
+            // each pair's entry, 0.89x; a bridge's partner as well, 0.98x.
+            if (m + 8 < n) {
+                Index const ahead = b.partner[m + 8];
+                __builtin_prefetch(v + 3 * ahead);
+                __builtin_prefetch(spin + 3 * ahead);
+                __builtin_prefetch(forceOnJ(ahead), 1);
+                __builtin_prefetch(torqueOnJ(ahead), 1);
+            }
             auto const& state = pairStates[b.slot[m]];
             gather(b, m, i, j);
             b.wix[m] = spin[3 * i];
