@@ -61,6 +61,17 @@ struct ContactLaw {
     void evaluate(PairBatch& b, double dt) const {
         using lanes::Real;
         int const n = b.size;  // read once: the stores below may alias it, as far as the compiler knows
+        // The tangential part in two loops, turn and then cap (the arithmetic of
+        // tangential.apply): each is a short chain of operations, so the processor overlaps many
+        // lanes' square roots and divisions, where one loop's chain of two of each was the wait.
+        for (int m = 0; m < n; m += lanes::width) {
+            Real sx = lanes::load(b.sx + m), sy = lanes::load(b.sy + m), sz = lanes::load(b.sz + m);
+            Tangential::turn(lanes::load(b.nx + m), lanes::load(b.ny + m), lanes::load(b.nz + m), lanes::load(b.vx + m),
+                             lanes::load(b.vy + m), lanes::load(b.vz + m), dt, sx, sy, sz);
+            lanes::store(b.sx + m, sx);
+            lanes::store(b.sy + m, sy);
+            lanes::store(b.sz + m, sz);
+        }
         for (int m = 0; m < n; m += lanes::width) {
             Real const gap = lanes::load(b.gap + m);
             Real const rate = lanes::load(b.separationRate + m);
@@ -68,8 +79,8 @@ struct ContactLaw {
             Real const zero{};
             Real const contactForce = lanes::select(touching, normal(-gap, rate), zero);
             Real sx = lanes::load(b.sx + m), sy = lanes::load(b.sy + m), sz = lanes::load(b.sz + m), fx, fy, fz;
-            tangential.apply(lanes::load(b.nx + m), lanes::load(b.ny + m), lanes::load(b.nz + m), lanes::load(b.vx + m),
-                             lanes::load(b.vy + m), lanes::load(b.vz + m), contactForce, dt, sx, sy, sz, fx, fy, fz);
+            tangential.cap(lanes::load(b.vx + m), lanes::load(b.vy + m), lanes::load(b.vz + m), contactForce, sx, sy, sz, fx,
+                           fy, fz);
             // A pair at g = 0 exactly gets no force and loses its spring (physics.md 3).
             lanes::store(b.sx + m, lanes::select(touching, sx, zero));
             lanes::store(b.sy + m, lanes::select(touching, sy, zero));

@@ -22,37 +22,50 @@ struct CoulombSpringDashpot {
 
     /// One pair on plain numbers (T = double), or `lanes::width` pairs at once (T = lanes::Real),
     /// with the same arithmetic in each lane and no branch: n the unit normal, v the tangential
-    /// velocity, s the spring (updated), f the force (out).
+    /// velocity, s the spring (updated), f the force (out). It is `turn` and then `cap`.
     template <class T>
     void apply(T nx, T ny, T nz, T vx, T vy, T vz, T contactForce, double dt, T& sx, T& sy, T& sz, T& fx, T& fy,
                T& fz) const {
-        // Rotate the spring into the current tangent plane, keeping its length (a zero spring, or
-        // one along n, is left at its projection: zero).
+        turn(nx, ny, nz, vx, vy, vz, dt, sx, sy, sz);
+        cap(vx, vy, vz, contactForce, sx, sy, sz, fx, fy, fz);
+    }
+
+    /// The spring rotated into the current tangent plane, keeping its length (a zero spring, or
+    /// one along n, is left at its projection: zero), then stretched by v dt: s in, the trial
+    /// spring out.
+    template <class T>
+    static void turn(T nx, T ny, T nz, T vx, T vy, T vz, double dt, T& sx, T& sy, T& sz) {
         T const length2 = sx * sx + sy * sy + sz * sz;
         T const along = sx * nx + sy * ny + sz * nz;
-        T px = sx - along * nx, py = sy - along * ny, pz = sz - along * nz;
+        T const px = sx - along * nx, py = sy - along * ny, pz = sz - along * nz;
         T const projected2 = px * px + py * py + pz * pz;
         T const one = T{} + 1.0;
         T const stretch = lanes::select(projected2 > 0.0, lanes::sqrt(length2 / lanes::select(projected2 > 0.0, projected2, one)), one);
-        px = px * stretch + dt * vx;
-        py = py * stretch + dt * vy;
-        pz = pz * stretch + dt * vz;
-        T const tx = -stiffness * px - damping * vx;
-        T const ty = -stiffness * py - damping * vy;
-        T const tz = -stiffness * pz - damping * vz;
-        T const cap = friction * contactForce;
+        sx = px * stretch + dt * vx;
+        sy = py * stretch + dt * vy;
+        sz = pz * stretch + dt * vz;
+    }
+
+    /// The trial force of the trial spring s, capped at mu f_contact: f (out), and s reset on the cap.
+    template <class T>
+    void cap(T vx, T vy, T vz, T contactForce, T& sx, T& sy, T& sz, T& fx, T& fy, T& fz) const {
+        T const one = T{} + 1.0;
+        T const tx = -stiffness * sx - damping * vx;
+        T const ty = -stiffness * sy - damping * vy;
+        T const tz = -stiffness * sz - damping * vz;
+        T const limit = friction * contactForce;
         T const magnitude2 = tx * tx + ty * ty + tz * tz;
-        auto const slides = magnitude2 > cap * cap;
-        T const scale = cap / lanes::sqrt(lanes::select(slides, magnitude2, one));
+        auto const slides = magnitude2 > limit * limit;
+        T const scale = limit / lanes::sqrt(lanes::select(slides, magnitude2, one));
         fx = lanes::select(slides, tx * scale, tx);
         fy = lanes::select(slides, ty * scale, ty);
         fz = lanes::select(slides, tz * scale, tz);
         // On the cap the spring is reset so that -k_t delta_t - gamma_t v_t = f_t (a pure
         // dashpot, k_t = 0, keeps no stretch).
         double const compliance = stiffness > 0.0 ? 1.0 / stiffness : 0.0;
-        sx = lanes::select(slides, -(fx + damping * vx) * compliance, px);
-        sy = lanes::select(slides, -(fy + damping * vy) * compliance, py);
-        sz = lanes::select(slides, -(fz + damping * vz) * compliance, pz);
+        sx = lanes::select(slides, -(fx + damping * vx) * compliance, sx);
+        sy = lanes::select(slides, -(fy + damping * vy) * compliance, sy);
+        sz = lanes::select(slides, -(fz + damping * vz) * compliance, sz);
     }
 
     Eigen::Vector3d operator()(Eigen::Vector3d const& normal, Eigen::Vector3d const& tangentialVelocity,
