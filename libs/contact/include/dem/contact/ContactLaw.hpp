@@ -72,6 +72,7 @@ struct ContactLaw {
             lanes::store(b.sy + m, sy);
             lanes::store(b.sz + m, sz);
         }
+        double const compliance = tangential.compliance();
         for (int m = 0; m < n; m += lanes::width) {
             Real const gap = lanes::load(b.gap + m);
             Real const rate = lanes::load(b.separationRate + m);
@@ -79,8 +80,8 @@ struct ContactLaw {
             Real const zero{};
             Real const contactForce = lanes::select(touching, normal(-gap, rate), zero);
             Real sx = lanes::load(b.sx + m), sy = lanes::load(b.sy + m), sz = lanes::load(b.sz + m), fx, fy, fz;
-            tangential.cap(lanes::load(b.vx + m), lanes::load(b.vy + m), lanes::load(b.vz + m), contactForce, sx, sy, sz, fx,
-                           fy, fz);
+            tangential.cap(lanes::load(b.vx + m), lanes::load(b.vy + m), lanes::load(b.vz + m), contactForce, compliance, sx, sy,
+                           sz, fx, fy, fz);
             // A pair at g = 0 exactly gets no force and loses its spring (physics.md 3).
             lanes::store(b.sx + m, lanes::select(touching, sx, zero));
             lanes::store(b.sy + m, lanes::select(touching, sy, zero));

@@ -90,11 +90,20 @@ inline Real exp(Real x) {
     return x < -708.0 ? broadcast(0.0) : (x > 709.78 ? broadcast(__builtin_inf()) : e);
 }
 
-/// Whether any lane of a mask is true.
+/// Whether any lane of a mask is true. With the x86 vector units, one test of all lanes (a loop
+/// over the lanes took each lane out to a general register, 12 instructions with AVX-512).
 inline bool any(Mask m) {
+#if defined(__AVX512F__)
+    return _mm512_test_epi64_mask(reinterpret_cast<__m512i>(m), reinterpret_cast<__m512i>(m)) != 0;
+#elif defined(__AVX__)
+    return _mm256_testz_si256(reinterpret_cast<__m256i>(m), reinterpret_cast<__m256i>(m)) == 0;
+#elif defined(__SSE2__)
+    return _mm_movemask_pd(reinterpret_cast<__m128d>(m)) != 0;
+#else
     long long bits = 0;
     for (int l = 0; l < width; ++l) bits |= m[l];
     return bits != 0;
+#endif
 }
 
 inline double sqrt(double a) { return std::sqrt(a); }

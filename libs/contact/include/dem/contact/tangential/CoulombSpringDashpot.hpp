@@ -27,8 +27,11 @@ struct CoulombSpringDashpot {
     void apply(T nx, T ny, T nz, T vx, T vy, T vz, T contactForce, double dt, T& sx, T& sy, T& sz, T& fx, T& fy,
                T& fz) const {
         turn(nx, ny, nz, vx, vy, vz, dt, sx, sy, sz);
-        cap(vx, vy, vz, contactForce, sx, sy, sz, fx, fy, fz);
+        cap(vx, vy, vz, contactForce, compliance(), sx, sy, sz, fx, fy, fz);
     }
+
+    /// 1 / k_t, or 0 for a pure dashpot (k_t = 0), which keeps no stretch [m/N].
+    double compliance() const { return stiffness > 0.0 ? 1.0 / stiffness : 0.0; }
 
     /// The spring rotated into the current tangent plane, keeping its length (a zero spring, or
     /// one along n, is left at its projection: zero), then stretched by v dt: s in, the trial
@@ -46,9 +49,10 @@ struct CoulombSpringDashpot {
         sz = pz * stretch + dt * vz;
     }
 
-    /// The trial force of the trial spring s, capped at mu f_contact: f (out), and s reset on the cap.
+    /// The trial force of the trial spring s, capped at mu f_contact: f (out), and s reset on the
+    /// cap; `compliance` is compliance(), which a loop over batches computes once.
     template <class T>
-    void cap(T vx, T vy, T vz, T contactForce, T& sx, T& sy, T& sz, T& fx, T& fy, T& fz) const {
+    void cap(T vx, T vy, T vz, T contactForce, double compliance, T& sx, T& sy, T& sz, T& fx, T& fy, T& fz) const {
         T const one = T{} + 1.0;
         T const tx = -stiffness * sx - damping * vx;
         T const ty = -stiffness * sy - damping * vy;
@@ -60,9 +64,7 @@ struct CoulombSpringDashpot {
         fx = lanes::select(slides, tx * scale, tx);
         fy = lanes::select(slides, ty * scale, ty);
         fz = lanes::select(slides, tz * scale, tz);
-        // On the cap the spring is reset so that -k_t delta_t - gamma_t v_t = f_t (a pure
-        // dashpot, k_t = 0, keeps no stretch).
-        double const compliance = stiffness > 0.0 ? 1.0 / stiffness : 0.0;
+        // On the cap the spring is reset so that -k_t delta_t - gamma_t v_t = f_t.
         sx = lanes::select(slides, -(fx + damping * vx) * compliance, sx);
         sy = lanes::select(slides, -(fy + damping * vy) * compliance, sy);
         sz = lanes::select(slides, -(fz + damping * vz) * compliance, sz);
