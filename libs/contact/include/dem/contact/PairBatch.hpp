@@ -11,6 +11,7 @@
 #include "dem/core/Lanes.hpp"
 
 #include <cstdint>
+#include <initializer_list>
 
 namespace dem::contact {
 
@@ -19,59 +20,67 @@ namespace dem::contact {
 /// at the end of both, without a branch, and advances the one it belongs to).
 struct PairCandidates {
     static constexpr int capacity = 64;  ///< a whole number of lanes::width
+    /// Each array's entries: a batch, and one lane's room past a full one for pad's stores.
+    /// Every array starts on a 64-byte line: with the 4-byte and 1-byte arrays of 72 entries
+    /// packed, the arrays after them moved off the lines, GCC compiled the loops over them
+    /// otherwise (with its multiply-adds fused elsewhere) and the flows' bits changed.
+    static constexpr int length = capacity + lanes::width;
     int size = 0;
-    alignas(64) double dx[capacity], dy[capacity], dz[capacity], distance2[capacity];
-    std::int32_t slot[capacity];     ///< the pair's list entry
-    std::int32_t row[capacity];      ///< grain i
-    std::int32_t partner[capacity];  ///< grain j
+    alignas(64) double dx[length], dy[length], dz[length], distance2[length];
+    alignas(64) std::int32_t slot[length];  ///< the pair's list entry
+    alignas(64) std::int32_t row[length];  ///< grain i
+    alignas(64) std::int32_t partner[length];  ///< grain j
 
   protected:
     /// Entries size .. the next whole number of lanes, well apart (|r_ij| = 1 m); returns that number.
     int padCandidates() {
-        int const end = (size + lanes::width - 1) / lanes::width * lanes::width;
-        for (int m = size; m < end; ++m) {
-            dx[m] = 1.0;
-            dy[m] = dz[m] = 0.0;
-            distance2[m] = 1.0;
-            slot[m] = row[m] = partner[m] = -1;
-        }
-        return end;
+        fill(dx, size, 1.0);
+        fill(dy, size, 0.0);
+        fill(dz, size, 0.0);
+        fill(distance2, size, 1.0);
+        fill(slot, size, -1);
+        fill(row, size, -1);
+        fill(partner, size, -1);
+        return (size + lanes::width - 1) / lanes::width * lanes::width;
+    }
+    /// Entries at .. at + lanes::width of an array set to `value`: one lane's stores, whatever
+    /// the batch's size (a loop to the next whole lane, 0 to 7 entries, was a call of memset
+    /// per array, 25 per batch).
+    template <class T>
+    static void fill(T* array, int at, T value) {
+        for (int l = 0; l < lanes::width; ++l) array[at + l] = value;
     }
 };
 
 struct PairBatch : PairCandidates {
     // Gathered by the pair loop: v_i - v_j, w_i, w_j.
-    alignas(64) double dvx[capacity], dvy[capacity], dvz[capacity];
-    alignas(64) double wix[capacity], wiy[capacity], wiz[capacity], wjx[capacity], wjy[capacity], wjz[capacity];
+    alignas(64) double dvx[length], dvy[length], dvz[length];
+    alignas(64) double wix[length], wiy[length], wiz[length], wjx[length], wjy[length], wjz[length];
     // Set by the pair loop.
-    alignas(64) double nx[capacity], ny[capacity], nz[capacity];  ///< unit normal, from j to i
-    double gap[capacity];                             ///< g [m]
-    double radiusI[capacity], radiusJ[capacity];      ///< [m]
-    double armI[capacity], armJ[capacity];            ///< lever arms R - h/2 [m]
-    double separationRate[capacity];                  ///< dg/dt [m/s]
-    double vx[capacity], vy[capacity], vz[capacity];  ///< tangential velocity [m/s]
+    alignas(64) double nx[length], ny[length], nz[length];  ///< unit normal, from j to i
+    alignas(64) double gap[length];  ///< g [m]
+    alignas(64) double radiusI[length], radiusJ[length];  ///< [m]
+    alignas(64) double armI[length], armJ[length];  ///< lever arms R - h/2 [m]
+    alignas(64) double separationRate[length];  ///< dg/dt [m/s]
+    alignas(64) double vx[length], vy[length], vz[length];  ///< tangential velocity [m/s]
     // The pair's history, read by the loop and updated by the law.
-    double sx[capacity], sy[capacity], sz[capacity];  ///< tangential spring [m]
-    std::uint8_t contact[capacity];  ///< set by the law: 1 where the grains overlap (the loop stores it in the state)
+    alignas(64) double sx[length], sy[length], sz[length];  ///< tangential spring [m]
+    alignas(64) std::uint8_t contact[length];  ///< set by the law: 1 where the grains overlap (the loop stores it in the state)
     // Wet laws only: whether a bridge joins the pair (1 or 0, a double for the lanes' masks; read
     // and updated by the law) and the bridge's constants (ContactLaw::pairConstants).
-    double bridged[capacity];
-    double pull[capacity], inverseDecay[capacity];  ///< kappa sqrt(R_i R_j) [N], 1 / lambda [1/m]
+    alignas(64) double bridged[length];
+    alignas(64) double pull[length], inverseDecay[length];  ///< kappa sqrt(R_i R_j) [N], 1 / lambda [1/m]
     // Set by the law.
-    double normalForce[capacity];                     ///< F_n [N]
-    double fx[capacity], fy[capacity], fz[capacity];  ///< f_t [N]
+    alignas(64) double normalForce[length];  ///< F_n [N]
+    alignas(64) double fx[length], fy[length], fz[length];  ///< f_t [N]
 
     /// Entries size .. the next whole number of lanes: pairs well apart, at rest and without
     /// history, so that the lanes past the end compute finite numbers that nothing reads.
     void pad() {
-        int const begin = size, end = padCandidates();
-        for (int m = begin; m < end; ++m) {
-            dvx[m] = dvy[m] = dvz[m] = 0.0;
-            wix[m] = wiy[m] = wiz[m] = wjx[m] = wjy[m] = wjz[m] = 0.0;
-            radiusI[m] = radiusJ[m] = 0.25;
-            sx[m] = sy[m] = sz[m] = 0.0;
-            bridged[m] = pull[m] = inverseDecay[m] = 0.0;
-        }
+        padCandidates();
+        for (double* a : {dvx, dvy, dvz, wix, wiy, wiz, wjx, wjy, wjz, sx, sy, sz, bridged, pull, inverseDecay}) fill(a, size, 0.0);
+        fill(radiusI, size, 0.25);
+        fill(radiusJ, size, 0.25);
     }
 };
 
@@ -79,25 +88,23 @@ struct PairBatch : PairCandidates {
 /// viscous), so the loop gathers neither angular velocities nor springs and adds no torque.
 struct BridgeBatch : PairCandidates {
     // Gathered by the pair loop: radii, v_i - v_j, the bridge's constants (ContactLaw::pairConstants).
-    alignas(64) double radiusI[capacity], radiusJ[capacity];
-    alignas(64) double dvx[capacity], dvy[capacity], dvz[capacity];
-    alignas(64) double pull[capacity], inverseDecay[capacity];  ///< kappa sqrt(R_i R_j) [N], 1 / lambda [1/m]
+    alignas(64) double radiusI[length], radiusJ[length];
+    alignas(64) double dvx[length], dvy[length], dvz[length];
+    alignas(64) double pull[length], inverseDecay[length];  ///< kappa sqrt(R_i R_j) [N], 1 / lambda [1/m]
     // Set by the pair loop.
-    alignas(64) double nx[capacity], ny[capacity], nz[capacity];  ///< unit normal, from j to i
-    double gap[capacity];             ///< g [m]
-    double separationRate[capacity];  ///< dg/dt [m/s]
+    alignas(64) double nx[length], ny[length], nz[length];  ///< unit normal, from j to i
+    alignas(64) double gap[length];  ///< g [m]
+    alignas(64) double separationRate[length];  ///< dg/dt [m/s]
     // Set by the law.
-    double normalForce[capacity];  ///< F_n [N]
-    double bridged[capacity];      ///< 1 while the bridge holds, 0 once it broke (g > d_rupt)
+    alignas(64) double normalForce[length];  ///< F_n [N]
+    alignas(64) double bridged[length];  ///< 1 while the bridge holds, 0 once it broke (g > d_rupt)
 
     /// As PairBatch::pad.
     void pad() {
-        int const begin = size, end = padCandidates();
-        for (int m = begin; m < end; ++m) {
-            radiusI[m] = radiusJ[m] = 0.25;
-            dvx[m] = dvy[m] = dvz[m] = 0.0;
-            pull[m] = inverseDecay[m] = 0.0;
-        }
+        padCandidates();
+        for (double* a : {dvx, dvy, dvz, pull, inverseDecay}) fill(a, size, 0.0);
+        fill(radiusI, size, 0.25);
+        fill(radiusJ, size, 0.25);
     }
 };
 

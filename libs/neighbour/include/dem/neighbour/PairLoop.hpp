@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -245,6 +246,77 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
         if constexpr (Law::hasCohesion) append(bridges, apart, static_cast<__mmask8>(interacts & ~inContact), evaluateApart);
     }
 }
+
+/// What the batched loop gathers of each pair of a batch, 8 pairs at a time with AVX-512 gathers
+/// and whole-lane stores (pair by pair, a contact's 18 to 21 numbers were as many loads and
+/// stores): radii, v_i - v_j and a wet law's constants (given: `constants` not null, or a dry
+/// law); for a contact batch also w_i, w_j, the spring and a wet law's bridge flag. The same
+/// numbers as the scalar loops in pairRowsBatched; the lanes past the batch's end get pad()'s.
+/// For a contact batch the partners of the next 8 pairs are fetched into the cache (velocities,
+/// force and torque), as the scalar loop does. Wet 1.056x, dry 1.03x for the contact batch
+/// (paired medians of 7 alternated 1,000-step runs, full-size flows, one thread).
+template <class Law, class Batch, class ForceOn, class TorqueOn>
+void gatherLanes(Batch& b, double const* radius, double const* v, double const* w, contact::PairState const* states,
+                 typename Law::PairConstants const* constants, ForceOn const& forceOn, TorqueOn const& torqueOn) {
+    using contact::PairState;
+    constexpr bool contacts = std::is_same_v<Batch, contact::PairBatch>;
+    constexpr int wordsPerState = static_cast<int>(sizeof(PairState) / 8);
+    static_assert(wordsPerState == 4 && offsetof(PairState, tangentialSpring) == 0);
+    [[maybe_unused]] auto const* const words = reinterpret_cast<double const*>(states);
+    int const n = b.size;
+    __m512d const zero = _mm512_setzero_pd(), quarter = _mm512_set1_pd(0.25);
+    auto const three = [](__m256i a) { return _mm256_add_epi32(a, _mm256_add_epi32(a, a)); };
+    for (int m = 0; m < n; m += 8) {
+        if constexpr (contacts) {
+            for (int q = m + 8; q < std::min(m + 16, n); ++q) {
+                std::ptrdiff_t const ahead = 3 * static_cast<std::ptrdiff_t>(b.partner[q]);
+                __builtin_prefetch(v + ahead);
+                __builtin_prefetch(w + ahead);
+                __builtin_prefetch(forceOn(b.partner[q]), 1);
+                __builtin_prefetch(torqueOn(b.partner[q]), 1);
+            }
+        }
+        auto const valid = static_cast<__mmask8>(n - m >= 8 ? 0xff : (1u << (n - m)) - 1u);
+        __m256i const i = _mm256_maskz_loadu_epi32(valid, b.row + m), j = _mm256_maskz_loadu_epi32(valid, b.partner + m);
+        __m256i const k = _mm256_maskz_loadu_epi32(valid, b.slot + m);
+        __m256i const i3 = three(i), j3 = three(j);
+        _mm512_storeu_pd(b.radiusI + m, _mm512_mask_i32gather_pd(quarter, valid, i, radius, 8));
+        _mm512_storeu_pd(b.radiusJ + m, _mm512_mask_i32gather_pd(quarter, valid, j, radius, 8));
+        double* const dv[3] = {b.dvx, b.dvy, b.dvz};
+        for (int d = 0; d < 3; ++d) {
+            __m512d const vi = _mm512_mask_i32gather_pd(zero, valid, i3, v + d, 8);
+            __m512d const vj = _mm512_mask_i32gather_pd(zero, valid, j3, v + d, 8);
+            _mm512_storeu_pd(dv[d] + m, _mm512_sub_pd(vi, vj));
+        }
+        [[maybe_unused]] __m256i const k4 = _mm256_slli_epi32(k, 2);
+        if constexpr (contacts) {
+            double* const wi[3] = {b.wix, b.wiy, b.wiz};
+            double* const wj[3] = {b.wjx, b.wjy, b.wjz};
+            double* const spring[3] = {b.sx, b.sy, b.sz};
+            for (int d = 0; d < 3; ++d) {
+                _mm512_storeu_pd(wi[d] + m, _mm512_mask_i32gather_pd(zero, valid, i3, w + d, 8));
+                _mm512_storeu_pd(wj[d] + m, _mm512_mask_i32gather_pd(zero, valid, j3, w + d, 8));
+                _mm512_storeu_pd(spring[d] + m, _mm512_mask_i32gather_pd(zero, valid, k4, words + d, 8));
+            }
+        }
+        if constexpr (Law::hasCohesion) {
+            if constexpr (contacts) {
+                constexpr int flagWord = static_cast<int>(offsetof(PairState, bridge) / 8);
+                constexpr long long bridgeBits = 0xffLL << (8 * (offsetof(PairState, bridge) % 8));
+                __m512i const flags = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), valid,
+                                                                  _mm256_add_epi32(k4, _mm256_set1_epi32(flagWord)), words, 8);
+                __mmask8 const bridged = _mm512_test_epi64_mask(flags, _mm512_set1_epi64(bridgeBits));
+                _mm512_storeu_pd(b.bridged + m, _mm512_maskz_mov_pd(bridged, _mm512_set1_pd(1.0)));
+            }
+            using Constants = typename Law::PairConstants;
+            static_assert(sizeof(Constants) == 16 && offsetof(Constants, pull) == 0 && offsetof(Constants, inverseDecay) == 8);
+            auto const* const c = reinterpret_cast<double const*>(constants);
+            __m256i const k2 = _mm256_slli_epi32(k, 1);
+            _mm512_storeu_pd(b.pull + m, _mm512_mask_i32gather_pd(zero, valid, k2, c, 8));
+            _mm512_storeu_pd(b.inverseDecay + m, _mm512_mask_i32gather_pd(zero, valid, k2, c + 1, 8));
+        }
+    }
+}
 #endif
 
 /// Batched (the dry law; the wet laws where batchedWet): the listed pairs are tested in list order
@@ -336,6 +408,11 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         PairForceRecord* const forces = record;
         int const n = b.size;
         // The rest of each interacting pair: radii, v_i - v_j, w_i, w_j and its history.
+#ifdef DEM_PAIR_SCAN_AVX512
+        if (!Law::hasCohesion || constants != nullptr) {
+            gatherLanes<Law>(b, radius, v, spin, pairStates, constants, forceOnJ, torqueOnJ);
+        } else
+#endif
         for (int m = 0; m < n; ++m) {
             Index const i = b.row[m], j = b.partner[m];
             // The partner of the pair 8 on is fetched into the cache now (its velocities here,
@@ -437,6 +514,11 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             auto* const pairStates = states;
             PairForceRecord* const forces = record;
             int const n = c.size;
+#ifdef DEM_PAIR_SCAN_AVX512
+            if (constants != nullptr) {
+                gatherLanes<Law>(c, radius, v, nullptr, nullptr, constants, forceOn, torqueOn);
+            } else
+#endif
             for (int m = 0; m < n; ++m) {
                 gather(c, m, c.row[m], c.partner[m]);
             }
