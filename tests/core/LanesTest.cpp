@@ -1,7 +1,7 @@
 // lanes::exp against std::exp (glibc's, correctly rounded in practice): within an ulp in every
 // lane, over the capillary force's range (-60 .. 0: a bridge's gap over its decay length) and
-// over the whole normal range, with 0 below -708, +inf above 709.78 and exactly 1 at 0; and
-// lanes::any.
+// over the whole normal range, with 0 below -708, +inf above 709.78 and exactly 1 at 0;
+// lanes::sqrt bit for bit std::sqrt in every lane; and lanes::any.
 #include "dem/core/Lanes.hpp"
 
 #include <gtest/gtest.h>
@@ -55,6 +55,19 @@ TEST(Lanes, ExpLimits) {
     for (int l = 1; l + 1 < width; ++l) EXPECT_EQ(e[l], 1.0);
     Real const tiny = dem::lanes::exp(dem::lanes::broadcast(-1e-300));
     for (int l = 0; l < width; ++l) EXPECT_EQ(tiny[l], 1.0);
+}
+
+TEST(Lanes, SqrtIsStdSqrtInEveryLane) {
+    std::mt19937_64 random(5);
+    // Over many decades, and the squared distances of grains in contact (about 1e-6 m^2).
+    std::uniform_real_distribution<double> exponent(-30.0, 30.0), contact(0.5e-6, 2e-6);
+    for (int k = 0; k < 100000; ++k) {
+        Real x;
+        for (int l = 0; l < width; ++l) x[l] = (k % 2 == 0) ? std::pow(10.0, exponent(random)) : contact(random);
+        if (k == 0) x[0] = 0.0;
+        Real const r = dem::lanes::sqrt(x);
+        for (int l = 0; l < width; ++l) ASSERT_EQ(ulps(r[l], std::sqrt(x[l])), 0) << "x = " << x[l];
+    }
 }
 
 TEST(Lanes, AnyIsTrueWhereOneLaneIs) {

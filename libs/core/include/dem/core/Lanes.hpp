@@ -40,7 +40,8 @@ inline Real broadcast(double v) { return Real{} + v; }
 /// half-width square roots joined through the stack, cost the dry step 3 % (perf, full-size flow).
 inline Real sqrt(Real a) {
 #if defined(__AVX512F__)
-    return reinterpret_cast<Real>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(a)));
+    // All lanes kept by the mask: _mm512_sqrt_pd's undefined source set GCC 12's -Wuninitialized off.
+    return reinterpret_cast<Real>(_mm512_maskz_sqrt_pd(static_cast<__mmask8>(0xff), reinterpret_cast<__m512d>(a)));
 #elif defined(__AVX__)
     return reinterpret_cast<Real>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(a)));
 #elif defined(__SSE2__)
