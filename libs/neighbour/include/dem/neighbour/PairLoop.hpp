@@ -255,9 +255,10 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
 /// For a contact batch the partners of the next 8 pairs are fetched into the cache (velocities,
 /// force and torque), as the scalar loop does. Wet 1.056x, dry 1.03x for the contact batch
 /// (paired medians of 7 alternated 1,000-step runs, full-size flows, one thread).
-template <class Law, class Batch, class ForceOn, class TorqueOn>
+template <class Law, class Batch, class ForceOn, class TorqueOn, class Geometry>
 void gatherLanes(Batch& b, double const* radius, double const* v, double const* w, contact::PairState const* states,
-                 typename Law::PairConstants const* constants, ForceOn const& forceOn, TorqueOn const& torqueOn) {
+                 typename Law::PairConstants const* constants, ForceOn const& forceOn, TorqueOn const& torqueOn,
+                 Geometry const& geometry) {
     using contact::PairState;
     constexpr bool contacts = std::is_same_v<Batch, contact::PairBatch>;
     constexpr int wordsPerState = static_cast<int>(sizeof(PairState) / 8);
@@ -280,24 +281,34 @@ void gatherLanes(Batch& b, double const* radius, double const* v, double const* 
         __m256i const i = _mm256_maskz_loadu_epi32(valid, b.row + m), j = _mm256_maskz_loadu_epi32(valid, b.partner + m);
         __m256i const k = _mm256_maskz_loadu_epi32(valid, b.slot + m);
         __m256i const i3 = three(i), j3 = three(j);
-        _mm512_storeu_pd(b.radiusI + m, _mm512_mask_i32gather_pd(quarter, valid, i, radius, 8));
-        _mm512_storeu_pd(b.radiusJ + m, _mm512_mask_i32gather_pd(quarter, valid, j, radius, 8));
-        double* const dv[3] = {b.dvx, b.dvy, b.dvz};
+        __m512d const ri = _mm512_mask_i32gather_pd(quarter, valid, i, radius, 8);
+        __m512d const rj = _mm512_mask_i32gather_pd(quarter, valid, j, radius, 8);
+        _mm512_storeu_pd(b.radiusI + m, ri);
+        _mm512_storeu_pd(b.radiusJ + m, rj);
+        __m512d dv[3];
         for (int d = 0; d < 3; ++d) {
             __m512d const vi = _mm512_mask_i32gather_pd(zero, valid, i3, v + d, 8);
             __m512d const vj = _mm512_mask_i32gather_pd(zero, valid, j3, v + d, 8);
-            _mm512_storeu_pd(dv[d] + m, _mm512_sub_pd(vi, vj));
+            dv[d] = _mm512_sub_pd(vi, vj);
         }
         [[maybe_unused]] __m256i const k4 = _mm256_slli_epi32(k, 2);
         if constexpr (contacts) {
-            double* const wi[3] = {b.wix, b.wiy, b.wiz};
-            double* const wj[3] = {b.wjx, b.wjy, b.wjz};
+            __m512d wi[3], wj[3];
             double* const spring[3] = {b.sx, b.sy, b.sz};
             for (int d = 0; d < 3; ++d) {
-                _mm512_storeu_pd(wi[d] + m, _mm512_mask_i32gather_pd(zero, valid, i3, w + d, 8));
-                _mm512_storeu_pd(wj[d] + m, _mm512_mask_i32gather_pd(zero, valid, j3, w + d, 8));
+                wi[d] = _mm512_mask_i32gather_pd(zero, valid, i3, w + d, 8);
+                wj[d] = _mm512_mask_i32gather_pd(zero, valid, j3, w + d, 8);
                 _mm512_storeu_pd(spring[d] + m, _mm512_mask_i32gather_pd(zero, valid, k4, words + d, 8));
             }
+            // The geometry of these lanes at once, from the gathered numbers (no round trip
+            // through the batch).
+            using lanes::Real;
+            auto const real = [](__m512d a) { return reinterpret_cast<Real>(a); };
+            geometry(m, real(ri), real(rj), real(dv[0]), real(dv[1]), real(dv[2]), real(wi[0]), real(wi[1]), real(wi[2]),
+                     real(wj[0]), real(wj[1]), real(wj[2]));
+        } else {
+            double* const dvOut[3] = {b.dvx, b.dvy, b.dvz};
+            for (int d = 0; d < 3; ++d) _mm512_storeu_pd(dvOut[d] + m, dv[d]);
         }
         if constexpr (Law::hasCohesion) {
             if constexpr (contacts) {
@@ -408,9 +419,39 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         PairForceRecord* const forces = record;
         int const n = b.size;
         // The rest of each interacting pair: radii, v_i - v_j, w_i, w_j and its history.
+        // Geometry and kinematics (physics.md 3) of lanes m .. m + lanes::width - 1, stored in
+        // the batch: n, g, the lever arms R - h/2, dg/dt = (v_i - v_j).n and v_t = v_rel -
+        // (v_rel.n) n with v_rel = (v_i - v_j) - (a_i w_i + a_j w_j) x n.
+        auto const geometry = [&b, normalOf](int m, Real ri, Real rj, Real dvx, Real dvy, Real dvz, Real wix, Real wiy,
+                                             Real wiz, Real wjx, Real wjy, Real wjz) {
+            auto const [distance, nx, ny, nz] = normalOf(b, m);
+            Real const gap = distance - (ri + rj);
+            Real const overlap = lanes::max(-gap, Real{});
+            Real const ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
+            Real const ax = ai * wix + aj * wjx;
+            Real const ay = ai * wiy + aj * wjy;
+            Real const az = ai * wiz + aj * wjz;
+            Real const rx = dvx - (ay * nz - az * ny);
+            Real const ry = dvy - (az * nx - ax * nz);
+            Real const rz = dvz - (ax * ny - ay * nx);
+            Real const rn = rx * nx + ry * ny + rz * nz;
+            store(b.nx + m, nx);
+            store(b.ny + m, ny);
+            store(b.nz + m, nz);
+            store(b.gap + m, gap);
+            store(b.armI + m, ai);
+            store(b.armJ + m, aj);
+            store(b.separationRate + m, dvx * nx + dvy * ny + dvz * nz);
+            store(b.vx + m, rx - rn * nx);
+            store(b.vy + m, ry - rn * ny);
+            store(b.vz + m, rz - rn * nz);
+        };
+        bool gathered = false;
 #ifdef DEM_PAIR_SCAN_AVX512
         if (!Law::hasCohesion || constants != nullptr) {
-            gatherLanes<Law>(b, radius, v, spin, pairStates, constants, forceOnJ, torqueOnJ);
+            b.pad();  // the candidates of the lanes past the end, which the geometry reads
+            gatherLanes<Law>(b, radius, v, spin, pairStates, constants, forceOnJ, torqueOnJ, geometry);
+            gathered = true;
         } else
 #endif
         for (int m = 0; m < n; ++m) {
@@ -440,34 +481,12 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             b.sz[m] = state.tangentialSpring.z();
             if constexpr (Law::hasCohesion) b.bridged[m] = state.bridge != 0 ? 1.0 : 0.0;
         }
-        b.pad();
-        // Geometry and kinematics (physics.md 3), lanes::width pairs at a time: n, g, the lever
-        // arms R - h/2, dg/dt = (v_i - v_j).n and v_t = v_rel - (v_rel.n) n with
-        // v_rel = (v_i - v_j) - (a_i w_i + a_j w_j) x n.
-        for (int m = 0; m < n; m += lanes::width) {
-            auto const [distance, nx, ny, nz] = normalOf(b, m);
-            Real const ri = load(b.radiusI + m), rj = load(b.radiusJ + m);
-            Real const gap = distance - (ri + rj);
-            Real const overlap = lanes::max(-gap, Real{});
-            Real const ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
-            Real const dvx = load(b.dvx + m), dvy = load(b.dvy + m), dvz = load(b.dvz + m);
-            Real const ax = ai * load(b.wix + m) + aj * load(b.wjx + m);
-            Real const ay = ai * load(b.wiy + m) + aj * load(b.wjy + m);
-            Real const az = ai * load(b.wiz + m) + aj * load(b.wjz + m);
-            Real const rx = dvx - (ay * nz - az * ny);
-            Real const ry = dvy - (az * nx - ax * nz);
-            Real const rz = dvz - (ax * ny - ay * nx);
-            Real const rn = rx * nx + ry * ny + rz * nz;
-            store(b.nx + m, nx);
-            store(b.ny + m, ny);
-            store(b.nz + m, nz);
-            store(b.gap + m, gap);
-            store(b.armI + m, ai);
-            store(b.armJ + m, aj);
-            store(b.separationRate + m, dvx * nx + dvy * ny + dvz * nz);
-            store(b.vx + m, rx - rn * nx);
-            store(b.vy + m, ry - rn * ny);
-            store(b.vz + m, rz - rn * nz);
+        if (!gathered) {
+            b.pad();
+            for (int m = 0; m < n; m += lanes::width) {
+                geometry(m, load(b.radiusI + m), load(b.radiusJ + m), load(b.dvx + m), load(b.dvy + m), load(b.dvz + m),
+                         load(b.wix + m), load(b.wiy + m), load(b.wiz + m), load(b.wjx + m), load(b.wjy + m), load(b.wjz + m));
+            }
         }
         law.evaluate(b, dt);
         // The sums, in list order (the statistics in a local as well, kept in registers).
@@ -516,7 +535,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             int const n = c.size;
 #ifdef DEM_PAIR_SCAN_AVX512
             if (constants != nullptr) {
-                gatherLanes<Law>(c, radius, v, nullptr, nullptr, constants, forceOn, torqueOn);
+                gatherLanes<Law>(c, radius, v, nullptr, nullptr, constants, forceOn, torqueOn, nullptr);
             } else
 #endif
             for (int m = 0; m < n; ++m) {
