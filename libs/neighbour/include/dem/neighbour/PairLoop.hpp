@@ -252,13 +252,15 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
 /// stores): radii, v_i - v_j and a wet law's constants (given: `constants` not null, or a dry
 /// law); for a contact batch also w_i, w_j, the spring and a wet law's bridge flag. The same
 /// numbers as the scalar loops in pairRowsBatched; the lanes past the batch's end get pad()'s.
-/// For a contact batch the partners of the next 8 pairs are fetched into the cache (velocities,
-/// force and torque), as the scalar loop does. Wet 1.056x, dry 1.03x for the contact batch
-/// (paired medians of 7 alternated 1,000-step runs, full-size flows, one thread).
-template <class Law, class Batch, class ForceOn, class TorqueOn, class Geometry>
+/// For a contact batch, `prefetch` takes the partners of the next 8 pairs, as the scalar loop
+/// does, and `geometry` (m, R_i, R_j, v_i - v_j, w_i, w_j) gets each 8 lanes' numbers as they are
+/// gathered (no round trip through the batch); a bridge batch calls neither. Paired medians of 7
+/// to 9 alternated 1,000-step runs, full-size flows, one thread: the contact batch's gathers
+/// wet 1.056x, dry 1.03x; the bridge batch's wet 1.008x; the geometry from the gathered lanes dry
+/// 1.02x, wet 1.01x.
+template <class Law, class Batch, class Prefetch, class Geometry>
 void gatherLanes(Batch& b, double const* radius, double const* v, double const* w, contact::PairState const* states,
-                 typename Law::PairConstants const* constants, ForceOn const& forceOn, TorqueOn const& torqueOn,
-                 Geometry const& geometry) {
+                 typename Law::PairConstants const* constants, Prefetch const& prefetch, Geometry const& geometry) {
     using contact::PairState;
     constexpr bool contacts = std::is_same_v<Batch, contact::PairBatch>;
     constexpr int wordsPerState = static_cast<int>(sizeof(PairState) / 8);
@@ -269,13 +271,7 @@ void gatherLanes(Batch& b, double const* radius, double const* v, double const* 
     auto const three = [](__m256i a) { return _mm256_add_epi32(a, _mm256_add_epi32(a, a)); };
     for (int m = 0; m < n; m += 8) {
         if constexpr (contacts) {
-            for (int q = m + 8; q < std::min(m + 16, n); ++q) {
-                std::ptrdiff_t const ahead = 3 * static_cast<std::ptrdiff_t>(b.partner[q]);
-                __builtin_prefetch(v + ahead);
-                __builtin_prefetch(w + ahead);
-                __builtin_prefetch(forceOn(b.partner[q]), 1);
-                __builtin_prefetch(torqueOn(b.partner[q]), 1);
-            }
+            for (int q = m + 8; q < std::min(m + 16, n); ++q) prefetch(b.partner[q]);
         }
         auto const valid = static_cast<__mmask8>(n - m >= 8 ? 0xff : (1u << (n - m)) - 1u);
         __m256i const i = _mm256_maskz_loadu_epi32(valid, b.row + m), j = _mm256_maskz_loadu_epi32(valid, b.partner + m);
@@ -300,8 +296,6 @@ void gatherLanes(Batch& b, double const* radius, double const* v, double const* 
                 wj[d] = _mm512_mask_i32gather_pd(zero, valid, j3, w + d, 8);
                 _mm512_storeu_pd(spring[d] + m, _mm512_mask_i32gather_pd(zero, valid, k4, words + d, 8));
             }
-            // The geometry of these lanes at once, from the gathered numbers (no round trip
-            // through the batch).
             using lanes::Real;
             auto const real = [](__m512d a) { return reinterpret_cast<Real>(a); };
             geometry(m, real(ri), real(rj), real(dv[0]), real(dv[1]), real(dv[2]), real(wi[0]), real(wi[1]), real(wi[2]),
@@ -446,42 +440,40 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             store(b.vy + m, ry - rn * ny);
             store(b.vz + m, rz - rn * nz);
         };
-        bool gathered = false;
+        // The partner of the pair 8 on is fetched into the cache while a pair is gathered (its
+        // velocities, then its force and torque for the sums): the partners are all over a block
+        // of rows, and these loads were a fifth of the loop (perf). Dry 1.045x, wet 1.02x (paired
+        // medians of 9 and 7 alternated 1,000-step runs, full-size flows, one thread); from the
+        // scan, at each pair's entry, 0.89x; a bridge's partner as well, 0.98x.
+        auto const prefetchPartner = [=](Index j) {
+            __builtin_prefetch(v + 3 * j);
+            __builtin_prefetch(spin + 3 * j);
+            __builtin_prefetch(forceOnJ(j), 1);
+            __builtin_prefetch(torqueOnJ(j), 1);
+        };
 #ifdef DEM_PAIR_SCAN_AVX512
         if (!Law::hasCohesion || constants != nullptr) {
             b.pad();  // the candidates of the lanes past the end, which the geometry reads
-            gatherLanes<Law>(b, radius, v, spin, pairStates, constants, forceOnJ, torqueOnJ, geometry);
-            gathered = true;
+            gatherLanes<Law>(b, radius, v, spin, pairStates, constants, prefetchPartner, geometry);
         } else
 #endif
-        for (int m = 0; m < n; ++m) {
-            Index const i = b.row[m], j = b.partner[m];
-            // The partner of the pair 8 on is fetched into the cache now (its velocities here,
-            // its force and torque for the sums): the partners are all over a block of rows, and
-            // these loads were a fifth of the loop (perf). Dry 1.045x, wet 1.02x (paired medians of
-            // 9 and 7 alternated 1,000-step runs, full-size flows, one thread); from the scan, at
-            // each pair's entry, 0.89x; a bridge's partner as well, 0.98x.
-            if (m + 8 < n) {
-                Index const ahead = b.partner[m + 8];
-                __builtin_prefetch(v + 3 * ahead);
-                __builtin_prefetch(spin + 3 * ahead);
-                __builtin_prefetch(forceOnJ(ahead), 1);
-                __builtin_prefetch(torqueOnJ(ahead), 1);
+        {
+            for (int m = 0; m < n; ++m) {
+                Index const i = b.row[m], j = b.partner[m];
+                if (m + 8 < n) prefetchPartner(b.partner[m + 8]);
+                auto const& state = pairStates[b.slot[m]];
+                gather(b, m, i, j);
+                b.wix[m] = spin[3 * i];
+                b.wiy[m] = spin[3 * i + 1];
+                b.wiz[m] = spin[3 * i + 2];
+                b.wjx[m] = spin[3 * j];
+                b.wjy[m] = spin[3 * j + 1];
+                b.wjz[m] = spin[3 * j + 2];
+                b.sx[m] = state.tangentialSpring.x();
+                b.sy[m] = state.tangentialSpring.y();
+                b.sz[m] = state.tangentialSpring.z();
+                if constexpr (Law::hasCohesion) b.bridged[m] = state.bridge != 0 ? 1.0 : 0.0;
             }
-            auto const& state = pairStates[b.slot[m]];
-            gather(b, m, i, j);
-            b.wix[m] = spin[3 * i];
-            b.wiy[m] = spin[3 * i + 1];
-            b.wiz[m] = spin[3 * i + 2];
-            b.wjx[m] = spin[3 * j];
-            b.wjy[m] = spin[3 * j + 1];
-            b.wjz[m] = spin[3 * j + 2];
-            b.sx[m] = state.tangentialSpring.x();
-            b.sy[m] = state.tangentialSpring.y();
-            b.sz[m] = state.tangentialSpring.z();
-            if constexpr (Law::hasCohesion) b.bridged[m] = state.bridge != 0 ? 1.0 : 0.0;
-        }
-        if (!gathered) {
             b.pad();
             for (int m = 0; m < n; m += lanes::width) {
                 geometry(m, load(b.radiusI + m), load(b.radiusJ + m), load(b.dvx + m), load(b.dvy + m), load(b.dvz + m),
@@ -535,7 +527,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             int const n = c.size;
 #ifdef DEM_PAIR_SCAN_AVX512
             if (constants != nullptr) {
-                gatherLanes<Law>(c, radius, v, nullptr, nullptr, constants, forceOn, torqueOn, nullptr);
+                gatherLanes<Law>(c, radius, v, nullptr, nullptr, constants, nullptr, nullptr);
             } else
 #endif
             for (int m = 0; m < n; ++m) {
