@@ -111,6 +111,18 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
 }
 
 #ifdef DEM_PAIR_SCAN_AVX512
+/// A pair state as 8-byte words, for the AVX-512 loads and gathers of scanLanes and gatherLanes:
+/// the spring in the first three, the bridge and contact flags sharing one word, read as one.
+namespace stateWords {
+using contact::PairState;
+static_assert(sizeof(PairState) % 8 == 0 && offsetof(PairState, bridge) / 8 == offsetof(PairState, contact) / 8);
+static_assert(offsetof(PairState, tangentialSpring) == 0);
+inline constexpr int perState = static_cast<int>(sizeof(PairState) / 8);
+inline constexpr int flagWord = static_cast<int>(offsetof(PairState, bridge) / 8);
+inline constexpr long long bridgeBits = 0xffLL << (8 * (offsetof(PairState, bridge) % 8));
+inline constexpr long long contactBits = 0xffLL << (8 * (offsetof(PairState, contact) % 8));
+}  // namespace stateWords
+
 /// The batched loop's scan with AVX-512, 8 listed pairs at a time across rows (VerletList::rows):
 /// the same tests as the scalar scan (pairRowsBatched) on the same numbers, each batch's pairs
 /// compressed into its end by a mask instead of written one by one at both ends (a wet law's scan
@@ -127,13 +139,8 @@ template <class Law, class Evaluate, class EvaluateApart>
 void scanLanes(VerletList& list, double const* x, double const* radius, Index grains, NearestImage const& periods,
                double reach, Index rowBegin, Index rowEnd, contact::PairBatch& b, contact::BridgeBatch& bridges, int& contacts,
                int& apart, Evaluate&& evaluate, EvaluateApart&& evaluateApart) {
-    using contact::PairState;
-    // The bridge and contact flags of a pair share one 8-byte word of its state, gathered as one.
-    static_assert(sizeof(PairState) % 8 == 0 && offsetof(PairState, bridge) / 8 == offsetof(PairState, contact) / 8);
-    constexpr int wordsPerState = static_cast<int>(sizeof(PairState) / 8);
-    constexpr int flagWord = static_cast<int>(offsetof(PairState, bridge) / 8);
-    constexpr long long bridgeBits = 0xffLL << (8 * (offsetof(PairState, bridge) % 8));
-    constexpr long long contactBits = 0xffLL << (8 * (offsetof(PairState, contact) % 8));
+    using stateWords::bridgeBits, stateWords::contactBits, stateWords::flagWord;
+    constexpr int wordsPerState = stateWords::perState;
     constexpr int capacity = contact::PairCandidates::capacity;
     auto* const states = list.states().data();
     auto const* const partners = list.neighbours().data();
@@ -261,10 +268,8 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
 template <class Law, class Batch, class Prefetch, class Geometry>
 void gatherLanes(Batch& b, double const* radius, double const* v, double const* w, contact::PairState const* states,
                  typename Law::PairConstants const* constants, Prefetch const& prefetch, Geometry const& geometry) {
-    using contact::PairState;
     constexpr bool contacts = std::is_same_v<Batch, contact::PairBatch>;
-    constexpr int wordsPerState = static_cast<int>(sizeof(PairState) / 8);
-    static_assert(wordsPerState == 4 && offsetof(PairState, tangentialSpring) == 0);
+    static_assert(stateWords::perState == 4);  // the spring's words at 4 k (k4 below)
     [[maybe_unused]] auto const* const words = reinterpret_cast<double const*>(states);
     int const n = b.size;
     __m512d const zero = _mm512_setzero_pd(), quarter = _mm512_set1_pd(0.25);
@@ -306,11 +311,9 @@ void gatherLanes(Batch& b, double const* radius, double const* v, double const* 
         }
         if constexpr (Law::hasCohesion) {
             if constexpr (contacts) {
-                constexpr int flagWord = static_cast<int>(offsetof(PairState, bridge) / 8);
-                constexpr long long bridgeBits = 0xffLL << (8 * (offsetof(PairState, bridge) % 8));
                 __m512i const flags = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), valid,
-                                                                  _mm256_add_epi32(k4, _mm256_set1_epi32(flagWord)), words, 8);
-                __mmask8 const bridged = _mm512_test_epi64_mask(flags, _mm512_set1_epi64(bridgeBits));
+                                                                  _mm256_add_epi32(k4, _mm256_set1_epi32(stateWords::flagWord)), words, 8);
+                __mmask8 const bridged = _mm512_test_epi64_mask(flags, _mm512_set1_epi64(stateWords::bridgeBits));
                 _mm512_storeu_pd(b.bridged + m, _mm512_maskz_mov_pd(bridged, _mm512_set1_pd(1.0)));
             }
             using Constants = typename Law::PairConstants;
