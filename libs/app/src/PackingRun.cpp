@@ -232,6 +232,8 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
             steps = loop.step();
             lower = loop.walls().lower;
             upper = loop.walls().upper;
+            // Of the box written (the walls move once more after the last check, the step that writes).
+            packingFraction = solidVolume / loop.walls().volume();
         });
     } catch (solver::NumericalFailure const& failure) {
         err << "packGenerator: " << failure.what() << "; nothing was written.\n";
