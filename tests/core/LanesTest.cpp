@@ -1,11 +1,14 @@
 // lanes::exp against std::exp (glibc's, correctly rounded in practice): within an ulp in every
 // lane, over the capillary force's range (-60 .. 0: a bridge's gap over its decay length) and
 // over the whole normal range, with 0 below -708, +inf above 709.78 and exactly 1 at 0;
-// lanes::sqrt bit for bit std::sqrt in every lane; and lanes::any.
+// lanes::sqrt bit for bit std::sqrt in every lane; lanes::rsqrt, rootAndInverse and sqrtRatio
+// within a few ulps of the correctly rounded results (with AVX-512, from the hardware's estimate
+// and Newton steps); and lanes::any.
 #include "dem/core/Lanes.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -68,6 +71,69 @@ TEST(Lanes, SqrtIsStdSqrtInEveryLane) {
         Real const r = dem::lanes::sqrt(x);
         for (int l = 0; l < width; ++l) ASSERT_EQ(ulps(r[l], std::sqrt(x[l])), 0) << "x = " << x[l];
     }
+}
+
+/// x rounded to the nearest double from long double (64-bit mantissa): a reference with
+/// one rounding more than the exact result, far below the ulps tested.
+double nearest(long double x) { return static_cast<double>(x); }
+
+/// Random lanes over 600 decades, with subnormals, and at contact distances (|r_ij|^2 ~ 1e-6 m^2).
+Real randomLanes(std::mt19937_64& random, int k) {
+    std::uniform_real_distribution<double> exponent(-300.0, 300.0), contact(0.5e-6, 2e-6), subnormal(1e-320, 2e-308);
+    Real x;
+    for (int l = 0; l < width; ++l) {
+        x[l] = k % 3 == 0 ? std::pow(10.0, exponent(random)) : (k % 3 == 1 ? contact(random) : subnormal(random));
+    }
+    return x;
+}
+
+TEST(Lanes, RsqrtIsWithinFourUlpsInEveryLane) {
+    std::mt19937_64 random(7);
+    long long worst = 0;
+    for (int k = 0; k < 300000; ++k) {
+        Real const x = randomLanes(random, k);
+        Real const y = dem::lanes::rsqrt(x);
+        auto const [root, inverse] = dem::lanes::rootAndInverse(x);
+        for (int l = 0; l < width; ++l) {
+            long double const exact = std::sqrt(static_cast<long double>(x[l]));
+            if (!std::isnormal(x[l])) {  // fewer bits: to 1e-15
+                for (double const r : {y[l] * static_cast<double>(exact), inverse[l] * static_cast<double>(exact),
+                                       root[l] / static_cast<double>(exact)}) {
+                    ASSERT_NEAR(r, 1.0, 1e-15) << "x = " << x[l];
+                }
+                continue;
+            }
+            long long const u = std::max({ulps(y[l], nearest(1.0L / exact)), ulps(inverse[l], nearest(1.0L / exact)),
+                                          ulps(root[l], nearest(exact))});
+            ASSERT_LE(u, 4) << "x = " << x[l];
+            worst = std::max(worst, u);
+        }
+    }
+    RecordProperty("worstUlps", static_cast<int>(worst));
+}
+
+TEST(Lanes, SqrtRatioIsWithinSixUlpsInEveryLane) {
+    long long worst = 0;
+    std::mt19937_64 random(8);
+    std::uniform_real_distribution<double> turn(1.0, 1.01);  // a spring's |s|^2 over its projection's
+    for (int k = 0; k < 300000; ++k) {
+        Real const b = randomLanes(random, k);
+        Real a = b;
+        for (int l = 0; l < width; ++l) a[l] = k % 2 == 0 ? b[l] * turn(random) : randomLanes(random, k + l)[0];
+        if (k == 0) a[0] = 0.0;
+        Real const r = dem::lanes::sqrtRatio(a, b);
+        for (int l = 0; l < width; ++l) {
+            double const expected = nearest(std::sqrt(static_cast<long double>(a[l]) / static_cast<long double>(b[l])));
+            if (!std::isnormal(expected) && expected != 0.0) continue;  // out of range: not a turn
+            if ((a[l] != 0.0 && !std::isnormal(a[l])) || !std::isnormal(b[l])) {  // fewer bits: to 2e-15
+                ASSERT_NEAR(r[l] / expected, 1.0, 2e-15) << "a = " << a[l] << " b = " << b[l];
+                continue;
+            }
+            ASSERT_LE(ulps(r[l], expected), 6) << "a = " << a[l] << " b = " << b[l];
+            worst = std::max(worst, ulps(r[l], expected));
+        }
+    }
+    RecordProperty("worstUlps", static_cast<int>(worst));
 }
 
 TEST(Lanes, AnyIsTrueWhereOneLaneIs) {

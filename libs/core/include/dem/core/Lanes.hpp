@@ -4,7 +4,8 @@
 /// batched pair loop: + - * / and comparisons act lane by lane, select() blends two values by
 /// a mask without a branch. The same template code runs on plain doubles (bool masks, ?:), so a
 /// law part is written once for one pair and for `lanes` pairs, with the same arithmetic in each
-/// lane, bit for bit. Lanes: 8 with AVX-512, 4 with AVX, else 2 (SSE2, every x86-64; elsewhere
+/// lane, bit for bit, except rsqrt and what is built on it (rootAndInverse, sqrtRatio): with
+/// AVX-512 those lanes are within a few ulps of the plain doubles' 1 / std::sqrt. Lanes: 8 with AVX-512, 4 with AVX, else 2 (SSE2, every x86-64; elsewhere
 /// the compiler uses what the target has, or plain doubles).
 
 #include <cmath>
@@ -53,6 +54,55 @@ inline Real sqrt(Real a) {
 #endif
 }
 inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
+
+/// 1 / sqrt(a) of each lane, for a > 0 and finite. With AVX-512 the hardware's estimate
+/// (relative error below 2^-14) refined by two Newton steps, y <- y (3/2 - a y^2 / 2), each of
+/// which squares the error: within 4 ulps of the correctly rounded result for a normal a (3 seen), and
+/// to 1e-15 for a subnormal one (tests/core/LanesTest.cpp); all on the multiply-add units. A
+/// square root or a division of 8 lanes holds the one divider for some 12 cycles, and a contact
+/// took 6 of them (its normal, the spring's turn, the Coulomb cap). Elsewhere 1 / sqrt(a), each
+/// step correctly rounded.
+inline Real rsqrt(Real a) {
+#if defined(__AVX512F__)
+    // (a y) (y / 2): a / 2 would round a subnormal a.
+    __m512d const x = reinterpret_cast<__m512d>(a);
+    __m512d const half = _mm512_set1_pd(0.5), threeHalves = _mm512_set1_pd(1.5);
+    __m512d y = _mm512_maskz_rsqrt14_pd(static_cast<__mmask8>(0xff), x);  // maskz: as in sqrt
+    for (int step = 0; step < 2; ++step) {
+        y = _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(x, y), _mm512_mul_pd(y, half), threeHalves));
+    }
+    return reinterpret_cast<Real>(y);
+#else
+    return 1.0 / sqrt(a);
+#endif
+}
+
+/// sqrt(a) and 1 / sqrt(a) of each lane, for a > 0 and finite: with AVX-512 a y and y for
+/// y = rsqrt(a) (within 4 ulps each); elsewhere s = sqrt(a) and 1 / s, correctly rounded.
+struct RootAndInverse {
+    Real root, inverse;
+};
+inline RootAndInverse rootAndInverse(Real a) {
+#if defined(__AVX512F__)
+    Real const y = rsqrt(a);
+    return {a * y, y};
+#else
+    Real const root = sqrt(a);
+    return {root, 1.0 / root};
+#endif
+}
+
+/// sqrt(a / b) of each lane, for a >= 0 and b > 0, both finite: with AVX-512 sqrt(a) / sqrt(b)
+/// as (a rsqrt(a)) rsqrt(b), without the divider, within 6 ulps (4 seen); elsewhere sqrt(a / b).
+inline Real sqrtRatio(Real a, Real b) {
+#if defined(__AVX512F__)
+    Real const one = broadcast(1.0);
+    Real const rootA = select(a > 0.0, a * rsqrt(select(a > 0.0, a, one)), Real{});
+    return rootA * rsqrt(b);
+#else
+    return sqrt(a / b);
+#endif
+}
 inline Real max(Real a, Real b) { return a > b ? a : b; }
 /// e^x lane by lane, within an ulp of std::exp (tests/core/LanesTest.cpp): x = n ln 2 + r with
 /// n an integer and |r| <= ln 2 / 2 (ln 2 in two parts, the first exact in n ln 2, after Cody and
@@ -108,6 +158,8 @@ inline bool any(Mask m) {
 }
 
 inline double sqrt(double a) { return std::sqrt(a); }
+inline double rsqrt(double a) { return 1.0 / std::sqrt(a); }
+inline double sqrtRatio(double a, double b) { return std::sqrt(a / b); }
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline double max(double a, double b) { return a > b ? a : b; }
 inline bool any(bool m) { return m; }

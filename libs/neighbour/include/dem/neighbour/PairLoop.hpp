@@ -400,8 +400,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         Real distance, x, y, z;
     };
     auto normalOf = [](contact::PairCandidates const& t, int m) {
-        Real const distance = lanes::sqrt(load(t.distance2 + m));
-        Real const inverse = 1.0 / distance;
+        auto const [distance, inverse] = lanes::rootAndInverse(load(t.distance2 + m));
         return Normal{distance, load(t.dx + m) * inverse, load(t.dy + m) * inverse, load(t.dz + m) * inverse};
     };
 

@@ -21,7 +21,7 @@ struct CoulombSpringDashpot {
     double friction = 0.0;   ///< mu [-]
 
     /// One pair on plain numbers (T = double), or `lanes::width` pairs at once (T = lanes::Real),
-    /// with the same arithmetic in each lane and no branch: n the unit normal, v the tangential
+    /// with the same arithmetic in each lane (to a few ulps where lanes::rsqrt is approximate) and no branch: n the unit normal, v the tangential
     /// velocity, s the spring (updated), f the force (out). It is `turn` and then `cap`.
     template <class T>
     void apply(T nx, T ny, T nz, T vx, T vy, T vz, T contactForce, double dt, T& sx, T& sy, T& sz, T& fx, T& fy,
@@ -43,7 +43,7 @@ struct CoulombSpringDashpot {
         T const px = sx - along * nx, py = sy - along * ny, pz = sz - along * nz;
         T const projected2 = px * px + py * py + pz * pz;
         T const one = T{} + 1.0;
-        T const stretch = lanes::select(projected2 > 0.0, lanes::sqrt(length2 / lanes::select(projected2 > 0.0, projected2, one)), one);
+        T const stretch = lanes::select(projected2 > 0.0, lanes::sqrtRatio(length2, lanes::select(projected2 > 0.0, projected2, one)), one);
         sx = px * stretch + dt * vx;
         sy = py * stretch + dt * vy;
         sz = pz * stretch + dt * vz;
@@ -60,7 +60,7 @@ struct CoulombSpringDashpot {
         T const limit = friction * contactForce;
         T const magnitude2 = tx * tx + ty * ty + tz * tz;
         auto const slides = magnitude2 > limit * limit;
-        T const scale = limit / lanes::sqrt(lanes::select(slides, magnitude2, one));
+        T const scale = limit * lanes::rsqrt(lanes::select(slides, magnitude2, one));
         fx = lanes::select(slides, tx * scale, tx);
         fy = lanes::select(slides, ty * scale, ty);
         fz = lanes::select(slides, tz * scale, tz);
