@@ -131,7 +131,7 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
             neighbour::computePairForces(law, list, loopGrains, box, loopGrains.velocity, loopGrains.angularVelocity, dt,
                                          nullptr, c);
         } else {
-            neighbour::detail::NearestImage const image(box);
+            neighbour::detail::NearestImage const image = box.displacement();
             Index const n = loopGrains.size();
             neighbour::detail::Rows const rows{list, loopGrains, image, loopGrains.velocity, loopGrains.angularVelocity, dt,
                                                nullptr, 0, n, n, nullptr, nullptr};

@@ -23,17 +23,23 @@ struct Box {
         return d;
     }
 
-    /// |x - r|^2 by the nearest image, for two positions inside the box (wrapped, so at most one
-    /// period apart in each periodic direction): compare and subtract, no division, so loops over
-    /// the grains vectorise. How far a grain moved since the neighbour list was built.
+    /// The nearest image of a separation between two positions inside the box (wrapped, so at
+    /// most one period apart in each periodic direction): compare and subtract, no division, so
+    /// loops over the grains vectorise. The pair loop's r_ij; how far a grain moved since the
+    /// neighbour list was built.
     struct Displacement {
         double lx = 0.0, ly = 0.0;  ///< periods, 0 when open
         double hx = 0.0, hy = 0.0;  ///< half periods, infinite when open
+        /// dx, dy brought to their nearest image (at most one period off).
+        void apply(double& dx, double& dy) const {
+            dx -= dx > hx ? lx : (dx < -hx ? -lx : 0.0);
+            dy -= dy > hy ? ly : (dy < -hy ? -ly : 0.0);
+        }
+        /// |x - r|^2 by the nearest image.
         double squared(double const* x, double const* r) const {
             double dx = x[0] - r[0], dy = x[1] - r[1];
             double const dz = x[2] - r[2];
-            dx -= dx > hx ? lx : (dx < -hx ? -lx : 0.0);
-            dy -= dy > hy ? ly : (dy < -hy ? -ly : 0.0);
+            apply(dx, dy);
             return dx * dx + dy * dy + dz * dz;
         }
     };

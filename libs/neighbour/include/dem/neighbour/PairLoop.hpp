@@ -26,7 +26,6 @@
 #include <immintrin.h>
 
 #include <cstddef>
-#include <limits>
 #endif
 
 namespace dem::neighbour {
@@ -43,25 +42,10 @@ namespace detail {
 /// a time; with 2 (SSE2) a little slower (PairLoop's notes below).
 inline constexpr bool batchedWet = lanes::width >= 8;
 
-/// Nearest image of r_i - r_j for positions wrapped into [0, L): at most one period off, so a
-/// compare and a subtraction replace the division and rounding of Box::minimumImage.
-struct NearestImage {
-    double periodX, periodY, halfX, halfY;
-    bool px, py;
-    explicit NearestImage(Box const& b)
-        : periodX(b.periodX), periodY(b.periodY), halfX(0.5 * b.periodX), halfY(0.5 * b.periodY), px(b.periodicX()),
-          py(b.periodicY()) {}
-    void apply(double& dx, double& dy) const {
-        if (px) {
-            if (dx > halfX) dx -= periodX;
-            else if (dx < -halfX) dx += periodX;
-        }
-        if (py) {
-            if (dy > halfY) dy -= periodY;
-            else if (dy < -halfY) dy += periodY;
-        }
-    }
-};
+/// Nearest image of r_i - r_j for positions wrapped into [0, L) (the time loop wraps them every
+/// step): at most one period off, so a compare and a subtraction replace the division and
+/// rounding of Box::minimumImage.
+using NearestImage = Box::Displacement;
 
 /// One call's share of the pair loop: rows [rowBegin, rowEnd). Forces on partners j < directEnd
 /// go straight to p.force and p.torque; those on j >= directEnd (rows of a later thread) go to
@@ -147,13 +131,10 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
     auto const* const rowOf = list.rows().data();
     std::int32_t const kBegin = list.offsets()[static_cast<std::size_t>(rowBegin)];
     std::int32_t const kEnd = list.offsets()[static_cast<std::size_t>(rowEnd)];
-    double const inf = std::numeric_limits<double>::infinity();
-    // Not periodic: a half period of infinity, which no separation exceeds.
-    __m512d const halfX = _mm512_set1_pd(periods.px ? periods.halfX : inf);
-    __m512d const halfY = _mm512_set1_pd(periods.py ? periods.halfY : inf);
-    __m512d const minusHalfX = _mm512_set1_pd(periods.px ? -periods.halfX : -inf);
-    __m512d const minusHalfY = _mm512_set1_pd(periods.py ? -periods.halfY : -inf);
-    __m512d const periodX = _mm512_set1_pd(periods.periodX), periodY = _mm512_set1_pd(periods.periodY);
+    // Not periodic: a half period of infinity (Box::displacement), which no separation exceeds.
+    __m512d const halfX = _mm512_set1_pd(periods.hx), halfY = _mm512_set1_pd(periods.hy);
+    __m512d const minusHalfX = _mm512_set1_pd(-periods.hx), minusHalfY = _mm512_set1_pd(-periods.hy);
+    __m512d const periodX = _mm512_set1_pd(periods.lx), periodY = _mm512_set1_pd(periods.ly);
     [[maybe_unused]] __m512d const reachLanes = _mm512_set1_pd(reach);
     __m512d const zero = _mm512_setzero_pd();
     __m256i const iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -738,7 +719,7 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
         record->normalForce.assign(list.pairCount(), 0.0);
         record->tangentialForce.assign(list.pairCount(), Eigen::Vector3d::Zero());
     }
-    detail::NearestImage const image(box);
+    detail::NearestImage const image = box.displacement();
     Index const n = p.size();
     int const threads = list.threadCount();
     if (threads <= 1 || static_cast<Index>(list.offsets().size()) != n + 1) {
