@@ -210,7 +210,11 @@ void checkArrayTypes(std::filesystem::path const& file, std::string_view head) {
         std::string const name = [&] {
             static std::regex const nameAttribute(R"re(\sName\s*=\s*"([^"]*)")re");
             std::smatch n;
-            return std::regex_search(tag, n, nameAttribute) ? "'" + n[1].str() + "'" : std::string("without a Name");
+            if (!std::regex_search(tag, n, nameAttribute)) return std::string("without a Name");
+            // Appended, not "'" + ... + "'": GCC 12 warns of an overlap there that cannot be (-Wrestrict).
+            std::string quoted(1, '\'');
+            quoted.append(n[1].first, n[1].second).push_back('\'');
+            return quoted;
         }();
         if (!std::regex_search(tag.c_str(), type, typeAttribute)) {
             fail(file, "cannot read file (not a VTK XML PolyData file or truncated); DataArray " + name + " has no type");
