@@ -124,7 +124,8 @@ TEST(Lanes, SqrtRatioIsWithinSixUlpsInEveryLane) {
         Real const r = dem::lanes::sqrtRatio(a, b);
         for (int l = 0; l < width; ++l) {
             double const expected = nearest(std::sqrt(static_cast<long double>(a[l]) / static_cast<long double>(b[l])));
-            if (!std::isnormal(expected) && expected != 0.0) continue;  // out of range: not a turn
+            // Out of range (a / b overflows or is subnormal): not a turn's numbers.
+            if (a[l] != 0.0 && !std::isnormal(a[l] / b[l])) continue;
             if ((a[l] != 0.0 && !std::isnormal(a[l])) || !std::isnormal(b[l])) {  // fewer bits: to 2e-15
                 ASSERT_NEAR(r[l] / expected, 1.0, 2e-15) << "a = " << a[l] << " b = " << b[l];
                 continue;
