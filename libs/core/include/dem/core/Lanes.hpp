@@ -92,8 +92,9 @@ inline RootAndInverse rootAndInverse(Real a) {
 #endif
 }
 
-/// sqrt(a / b) of each lane, for a >= 0, b > 0 and a / b zero or a normal number: with AVX-512 sqrt(a) / sqrt(b)
-/// as (a rsqrt(a)) rsqrt(b), without the divider, within 6 ulps (4 seen); elsewhere sqrt(a / b).
+/// sqrt(a / b) of each lane, for a >= 0, b > 0 and a / b zero or a normal number: with AVX-512
+/// sqrt(a) / sqrt(b) as (a rsqrt(a)) rsqrt(b), without the divider, within 6 ulps (4 seen);
+/// elsewhere sqrt(a / b).
 inline Real sqrtRatio(Real a, Real b) {
 #if defined(__AVX512F__)
     Real const one = broadcast(1.0);
