@@ -7,3 +7,8 @@ set_tests_properties(etc:RunAndCleanFunctions PROPERTIES LABELS etc)
 add_test(NAME etc:BridgeVariants
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/BridgeVariantsTest.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(etc:BridgeVariants PROPERTIES LABELS etc TIMEOUT 600)
+
+# etc/benchmark/flowConvergence (the flow-level dt study, issue 6) on a small flowing case.
+add_test(NAME etc:FlowConvergence
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/FlowConvergenceTest.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(etc:FlowConvergence PROPERTIES LABELS etc TIMEOUT 600)
