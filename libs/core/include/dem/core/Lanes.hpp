@@ -5,8 +5,9 @@
 /// a mask without a branch. The same template code runs on plain doubles (bool masks, ?:), so a
 /// law part is written once for one pair and for `lanes` pairs, with the same arithmetic in each
 /// lane, bit for bit, except rsqrt and what is built on it (rootAndInverse, sqrtRatio): with
-/// AVX-512 those lanes are within a few ulps of the plain doubles' 1 / std::sqrt. Lanes: 8 with AVX-512, 4 with AVX, else 2 (SSE2, every x86-64; elsewhere
-/// the compiler uses what the target has, or plain doubles).
+/// AVX-512 those lanes are within a few ulps of the plain doubles' 1 / std::sqrt. Lanes: 8 with
+/// AVX-512, 4 with AVX, else 2 (SSE2, every x86-64; elsewhere the compiler uses what the target
+/// has, or plain doubles).
 
 #include <cmath>
 #include <cstring>
@@ -57,11 +58,11 @@ inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
 
 /// 1 / sqrt(a) of each lane, for a > 0 and finite. With AVX-512 the hardware's estimate
 /// (relative error below 2^-14) refined by two Newton steps, y <- y (3/2 - a y^2 / 2), each of
-/// which squares the error: within 4 ulps of the correctly rounded result for a normal a (3 seen), and
-/// to 1e-15 for a subnormal one (tests/core/LanesTest.cpp); all on the multiply-add units. A
-/// square root or a division of 8 lanes holds the one divider for some 12 cycles, and a contact
-/// took 6 of them (its normal, the spring's turn, the Coulomb cap). Elsewhere 1 / sqrt(a), each
-/// step correctly rounded.
+/// which squares the error: within 4 ulps of the correctly rounded result for a normal a (3
+/// seen), and to 1e-15 for a subnormal one (tests/core/LanesTest.cpp); all on the multiply-add
+/// units. A square root or a division of 8 lanes holds the one divider for some 12 cycles, and a
+/// contact took 6 of them (its normal, the spring's turn, the Coulomb cap). Elsewhere
+/// 1 / sqrt(a), each step correctly rounded.
 inline Real rsqrt(Real a) {
 #if defined(__AVX512F__)
     // (a y) (y / 2): a / 2 would round a subnormal a.

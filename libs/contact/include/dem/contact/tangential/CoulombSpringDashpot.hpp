@@ -21,8 +21,9 @@ struct CoulombSpringDashpot {
     double friction = 0.0;   ///< mu [-]
 
     /// One pair on plain numbers (T = double), or `lanes::width` pairs at once (T = lanes::Real),
-    /// with the same arithmetic in each lane (to a few ulps where lanes::rsqrt is approximate) and no branch: n the unit normal, v the tangential
-    /// velocity, s the spring (updated), f the force (out). It is `turn` and then `cap`.
+    /// with the same arithmetic in each lane (to a few ulps where lanes::rsqrt is approximate) and
+    /// no branch: n the unit normal, v the tangential velocity, s the spring (updated), f the
+    /// force (out). It is `turn` and then `cap`.
     template <class T>
     void apply(T nx, T ny, T nz, T vx, T vy, T vz, T contactForce, double dt, T& sx, T& sy, T& sz, T& fx, T& fy,
                T& fz) const {
