@@ -44,6 +44,12 @@ rm -rf "$out"
 "$tool" -c "$work/flow" -o "$out" -t 0.0006 -f "1 2" -w 4 -B 3 > "$work/run.log" 2>&1
 check "two factors run (exit 0)" test $? -eq 0 || cat "$work/run.log"
 check "the table has a row per factor" test "$(grep -vc '^#' "$out/flowConvergence.dat")" -eq 2
+cp "$out/flowConvergence.dat" "$work/table.before"
+"$tool" -c "$work/flow" -o "$out" -a -f "1 2" -w 4 -B 3 > /dev/null 2>&1
+check "-a analyses the runs again: the same table" cmp -s "$out/flowConvergence.dat" "$work/table.before"
+"$tool" -c "$work/flow" -o "$out" -a -f "1 2" -r 2 > "$work/missing.log" 2>&1
+check "-a refuses realizations that were not run (exit 1)" test $? -eq 1
+check "its message names the run" grep -q "dt0_1_r2" "$work/missing.log"
 for f in 1 2; do
     d="$out/dt0_$f"
     dt=$(foamDictionaryValue "$d/system/controlDict" deltaT)
@@ -66,6 +72,23 @@ check "it compares dt0/1 with dt0/2" grep -q "dt0/1 against dt0/2" "$out/decisio
 if command -v gnuplot > /dev/null; then check "the plot is drawn" test -s "$out/flowConvergence.png"; fi
 "$tool" -c "$work/flow" -o "$out" > /dev/null 2>&1
 check "a second call with the same OUT is refused" test $? -eq 1
+
+# Two realizations per factor: the second with `threads 2`, the errors no smaller than one run's.
+out2="$work/out2"
+"$tool" -c "$work/flow" -o "$out2" -t 0.0006 -f "1 2" -r 2 -w 4 -B 3 > "$work/run2.log" 2>&1
+check "two realizations of two factors run (exit 0)" test $? -eq 0 || cat "$work/run2.log"
+check "the second realization runs with threads 2" grep -qE "^threads 2;" "$out2/dt0_2_r2/system/controlDict"
+check "the first with threads 1" grep -qE "^threads 1;" "$out2/dt0_2/system/controlDict"
+check "the first realizations are the single runs' (same bits)" \
+    cmp -s "$out/dt0_2/postProcessing/energy/energy.dat" "$out2/dt0_2/postProcessing/energy/energy.dat"
+check "the realizations differ in their last bits" \
+    bash -c "! cmp -s '$out2/dt0_2/0.0018/particles.vtp' '$out2/dt0_2_r2/0.0018/particles.vtp'"
+for c in 5 9; do
+    one=$(awk -v c="$c" '!/^#/ && $1 == 2 {print $c}' "$out/flowConvergence.dat")
+    two=$(awk -v c="$c" '!/^#/ && $1 == 2 {print $c}' "$out2/flowConvergence.dat")
+    check "column $c: the error over two realizations ($two) is at least the block error of one over sqrt(2) ($one)" \
+        awk -v a="$one" -v b="$two" 'BEGIN {exit !(b >= a / sqrt(2) * 0.999)}'
+done
 
 [ "$failures" -eq 0 ] || { echo "$failures check(s) failed"; exit 1; }
 echo "all checks passed"
