@@ -5,7 +5,7 @@
 width = 1200; height = 700
 load plotdir."/pngTerminal.gp"
 set output outfile
-set multiplot layout 2, 3 title "the flow run on at dt0/f for the same time: means and standard errors (blocks)"
+set multiplot layout 2, 3 title "the flow run on at dt0/f for the same time: means and standard errors (of the blocks, or of the realizations where larger)"
 set logscale x
 set grid
 set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1
