@@ -8,14 +8,7 @@
 tool="$project/etc/diagnostics/bridgeVariants"
 
 # A small sample, as the wetInclinedPlane tutorial's -test prepares it.
-cp -r "$project/tutorials/wetInclinedPlane/sample" "$work/sample"
-setDictionaryValue "$work/sample/system/packGeneratorDict" nGrains 200
-setDictionaryValue "$work/sample/system/packGeneratorDict" boxShape "(1 1 2)"
-setDictionaryValue "$work/sample/system/packGeneratorDict" stressTolerance 0.2
-setDictionaryValue "$work/sample/system/baseGlueDict" kineticEnergyThreshold 1e-3
-setDictionaryValue "$work/sample/system/baseGlueDict" minSettlingTime 1e-3
-(cd "$work/sample" && "$project/bin/packGenerator" > log.packGenerator 2>&1 && "$project/bin/baseGlue" > log.baseGlue 2>&1) \
-    || { echo "FAIL - the sample could not be prepared"; tail -n 20 "$work"/sample/log.*; exit 1; }
+smallSample "$work/sample"
 
 out="$work/out"
 "$tool" -s "$work/sample" -o "$out" paper bad:viscosity > "$work/bad.log" 2>&1

@@ -10,14 +10,7 @@ tool="$project/etc/benchmark/flowConvergence"
 export PATH="$project/bin:$PATH"
 
 # A small flowing case, as the wetInclinedPlane tutorial's -test prepares it, run for 0.0012 s at 25 degrees.
-cp -r "$project/tutorials/wetInclinedPlane/sample" "$work/sample"
-setDictionaryValue "$work/sample/system/packGeneratorDict" nGrains 200
-setDictionaryValue "$work/sample/system/packGeneratorDict" boxShape "(1 1 2)"
-setDictionaryValue "$work/sample/system/packGeneratorDict" stressTolerance 0.2
-setDictionaryValue "$work/sample/system/baseGlueDict" kineticEnergyThreshold 1e-3
-setDictionaryValue "$work/sample/system/baseGlueDict" minSettlingTime 1e-3
-(cd "$work/sample" && packGenerator > log.packGenerator 2>&1 && baseGlue > log.baseGlue 2>&1) \
-    || { echo "FAIL - the sample could not be prepared"; tail -n 20 "$work"/sample/log.*; exit 1; }
+smallSample "$work/sample"
 copySample "$work/sample" "$work/flow" 25
 setDictionaryValue "$work/flow/system/controlDict" endTime 0.0012
 setDictionaryValue "$work/flow/system/controlDict" writeInterval 0.0012
