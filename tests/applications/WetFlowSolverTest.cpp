@@ -86,6 +86,77 @@ TEST(WetFlowSolver, HandMadeTwoGrainCaseGivesTheAnalyticRestitution) {
     EXPECT_TRUE(fs::exists(run.path() / "postProcessing" / "energy" / "energy.dat"));
 }
 
+TEST(WetFlowSolver, TimeFolderNamesSortAsTheStepsTheyHold) {
+    // 83 steps and a folder every 80, named with one digit: step 80 (9.6e-06 s) rounds to 1e-05,
+    // and the last step (9.96e-06 s), whose name 1e-05 is then taken, would get 9.96e-06, which
+    // sorts before it, so that latestTime would be step 80. A name stays within half a step of
+    // its time instead: 9.6e-06 and 1e-05.
+    TemporaryCase run("timeNames");
+    copyCase(tutorial, run.path());
+    writeText(run.path() / "system" / "controlDict",
+              header("system", "controlDict") +
+                  "startFrom latestTime;\nendTime 9.96e-6;\ndeltaT 1.2e-7;\nwriteControl timeStep;\nwriteInterval 80;\n"
+                  "timePrecision 1;\nwriteFormat ascii;\n");
+    auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    dem::caseio::CaseDirectory const c(run.path());
+    auto const times = c.times();
+    ASSERT_EQ(times.size(), 3u);
+    std::int64_t lastStep = -1;
+    for (auto const& t : times) {  // in the order of their names' values
+        auto const frame = dem::vtkio::readParticles(t.path / "particles.vtp");
+        // The hand-made 0/particles.vtp has no time or step (read as 0); the run's folders have both.
+        if (t.name != "0") {
+            ASSERT_TRUE(frame.hasTime && frame.hasStep) << t.name;
+        }
+        EXPECT_LT(std::abs(frame.info.time - t.value), 0.6e-7) << t.name;
+        EXPECT_GT(frame.info.step, lastStep) << t.name;
+        lastStep = frame.info.step;
+    }
+    EXPECT_EQ(times[1].name, "9.6e-06");
+    EXPECT_EQ(times[2].name, "1e-05");
+    auto const latest = c.latestTime();
+    ASSERT_TRUE(latest.has_value());
+    EXPECT_EQ(dem::vtkio::readParticles(latest->path / "particles.vtp").info.step, 83);
+}
+
+TEST(WetFlowSolver, RunTimeWritesKeepToTheMultiplesOfWriteIntervalThroughARestart) {
+    // writeInterval 1e-6 s is 8.33 steps of 1.2e-7 s: a folder at the step nearest each multiple
+    // (8, 17, 25, 33, 42, 50, 58, 67, 75), not every 8 steps (whose times drift: the 9th at
+    // 8.64e-6 s instead of 9e-6 s), and the last step (80).
+    TemporaryCase run("runTimeWrites");
+    copyCase(tutorial, run.path());
+    writeText(run.path() / "system" / "controlDict",
+              header("system", "controlDict") +
+                  "startFrom latestTime;\nendTime 9.6e-6;\ndeltaT 1.2e-7;\nwriteControl runTime;\nwriteInterval 1e-6;\n"
+                  "writeFormat ascii;\n");
+    auto const steps = [&] {
+        std::vector<std::int64_t> out;
+        for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) {
+            if (t.name != "0") out.push_back(dem::vtkio::readParticles(t.path / "particles.vtp").info.step);
+        }
+        return out;
+    };
+    auto const names = [&] {
+        std::vector<std::string> out;
+        for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) out.push_back(t.name);
+        return out;
+    };
+    auto r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::vector<std::int64_t> const expected{8, 17, 25, 33, 42, 50, 58, 67, 75, 80};
+    EXPECT_EQ(steps(), expected);
+    auto const uninterrupted = names();
+    // From the folder of step 42 again: the same folders, at the same steps.
+    for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) {
+        if (t.name != "0" && dem::vtkio::readParticles(t.path / "particles.vtp").info.step > 42) fs::remove_all(t.path);
+    }
+    r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(steps(), expected);
+    EXPECT_EQ(names(), uninterrupted);
+}
+
 /// A small wet scene: a fixed base of 1.6 mm grains and three loose layers of polydisperse grains
 /// with random velocities, periodic in x and y, on a 25 degree incline.
 void writeWetScene(fs::path const& root, std::uint32_t seed) {

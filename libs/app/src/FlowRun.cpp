@@ -220,8 +220,14 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
     solver::RunControl rc;
     rc.deltaT = dt;
     rc.endStep = scene.step + std::llround((control.endTime - t0) / dt);
-    rc.writeEvery = control.writeControl == "timeStep" ? static_cast<Index>(control.writeInterval)
-                                                       : stepsFor(control.writeInterval, dt, "writeInterval", log);
+    bool const writeByTime = control.writeControl != "timeStep";
+    if (writeByTime) {
+        // At the step nearest each multiple of writeInterval: no drift where it is no whole number of steps.
+        rc.writeTimeInterval = control.writeInterval;
+        rc.writeEvery = std::max<Index>(1, std::llround(control.writeInterval / dt));
+    } else {
+        rc.writeEvery = static_cast<Index>(control.writeInterval);
+    }
     rc.energyEvery = control.energyInterval > 0.0 ? stepsFor(control.energyInterval, dt, "energyInterval", log)
                                                   : std::max<Index>(1, rc.writeEvery / 10);
     rc.progressSeconds = options.quiet ? 1e300 : control.progressInterval;
@@ -249,7 +255,9 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
         << "; Verlet skin " << rc.skin << " m\n";
     reportStability(p, granular, capillary, dt, log);
     log << "Running from t = " << t0 << " s (step " << scene.step << ") to endTime " << control.endTime << " s: "
-        << rc.endStep - scene.step << " steps, a time folder every " << rc.writeEvery << " steps\n"
+        << rc.endStep - scene.step << " steps, a time folder every " << rc.writeEvery << " steps";
+    if (writeByTime) log << " (at the step nearest each multiple of " << control.writeInterval << " s)";
+    log << "\n"
         << std::flush;
 
     // A run killed between renaming a time folder into place and updating the collections left
@@ -298,7 +306,8 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
             << (writer.lastWritten().empty() ? start.name : writer.lastWritten()) << "; no partial time folder was left.\n";
         return 3;
     }
-    log << "End: reached t = " << control.endTime << " s; last time folder " << writer.lastWritten() << "\n";
+    log << "End: reached t = " << scene.timeAt(scene.step, dt) << " s (endTime " << control.endTime << " s, step " << scene.step
+        << "); last time folder " << writer.lastWritten() << "\n";
     return 0;
 }
 

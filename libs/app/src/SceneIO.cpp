@@ -7,6 +7,7 @@
 #include "dem/vtkio/ParticleFile.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <ostream>
 
@@ -75,8 +76,13 @@ TimeFolderWriter::TimeFolderWriter(caseio::CaseDirectory const& run, ControlSett
 
 std::string TimeFolderWriter::uniqueName(double t) const {
     auto const times = run_.times();
+    // A name within half a step of t: rounded further, two steps' names could come in the other
+    // order (with 6 digits, 0.9999996 s named 1 and the last step's 0.99999996 s after it named
+    // 0.99999996, which sorts first, so that latestTime took the earlier state).
+    double const faithful = control_.deltaT > 0.0 ? 0.5 * control_.deltaT : 1e-9 * std::max(1.0, std::abs(t));
     for (int precision = control_.timePrecision; precision <= 17; ++precision) {
         std::string const name = caseio::timeName(t, precision);
+        if (std::abs(std::strtod(name.c_str(), nullptr) - t) >= faithful) continue;
         bool clash = false;
         for (auto const& f : times) {
             if (f.name == name && std::abs(f.value - t) > 1e-9 * std::max(1.0, std::abs(t))) clash = true;

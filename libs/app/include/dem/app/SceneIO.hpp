@@ -27,7 +27,9 @@ public:
     /// Name of the last time folder written (empty before the first).
     std::string const& lastWritten() const { return lastWritten_; }
 
-    /// A name for time t that no other time folder has (more digits where needed, as OpenFOAM does).
+    /// A name for time t with timePrecision significant digits, more where needed (as OpenFOAM
+    /// adds them): where another time folder has the name, or where the name's value would be
+    /// half a time step (deltaT) or more from t, so that the names of the steps sort as the steps.
     std::string uniqueName(double t) const;
 
 private:

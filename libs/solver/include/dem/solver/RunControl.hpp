@@ -11,6 +11,10 @@ struct RunControl {
     double deltaT = 0.0;          ///< [s]
     Index endStep = 0;            ///< the last step to reach
     Index writeEvery = 0;         ///< write a frame when step % writeEvery == 0 (0: never)
+    /// [s] (writeControl runTime), where > 0 instead of writeEvery: a frame at the step nearest each
+    /// multiple of it in simulated time, so that the frames' times do not drift where it is no
+    /// whole number of steps, and keep their place through restarts and changes of deltaT.
+    double writeTimeInterval = 0.0;
     Index energyEvery = 0;        ///< an energy sample when step % energyEvery == 0 (0: never)
     double progressSeconds = 5.0; ///< wall-clock seconds between progress lines
     integrate::DampingVelocity dampingVelocity = integrate::DampingVelocity::predicted;

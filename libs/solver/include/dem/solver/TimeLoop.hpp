@@ -186,6 +186,17 @@ public:
         });
     }
 
+    /// Whether step s is on the write schedule (RunControl::writeEvery, writeTimeInterval): with a
+    /// time interval I, s is the step nearest k I for k = round(t(s) / I).
+    bool isWriteStep(Index s) const {
+        double const interval = control_.writeTimeInterval, dt = control_.deltaT;
+        if (interval > 0.0) {
+            double const k = std::round(scene_.timeAt(s, dt) / interval);
+            return scene_.originStep + std::llround((k * interval - scene_.originTime) / dt) == s;
+        }
+        return control_.writeEvery > 0 && s % control_.writeEvery == 0;
+    }
+
     /// Run to control.endStep, calling the observers.
     void run(Observers const& observers, bool sampleAtStart = false) {
         auto const start = std::chrono::steady_clock::now();
@@ -195,8 +206,7 @@ public:
         neighbour::PairForceRecord record;
         while (scene_.step < control_.endStep) {
             Index const next = scene_.step + 1;
-            bool const writeNow = static_cast<bool>(observers.write) &&
-                                  ((control_.writeEvery > 0 && next % control_.writeEvery == 0) || next == control_.endStep);
+            bool const writeNow = static_cast<bool>(observers.write) && (isWriteStep(next) || next == control_.endStep);
             advance(writeNow ? &record : nullptr);
             if (writeNow) {
                 timed(observePhase, [&] {
