@@ -21,9 +21,12 @@ struct CommandResult {
 };
 
 /// Run bin/<application> with arguments; capture its output and exit status.
-inline CommandResult runApplication(std::string const& application, std::string const& arguments) {
+/// `launcher`, where given, runs the application (e.g. "taskset -c 0").
+inline CommandResult runApplication(std::string const& application, std::string const& arguments,
+                                    std::string const& launcher = "") {
     fs::path const log = fs::temp_directory_path() / ("dem-test-" + std::to_string(::getpid()) + "-" + application + ".log");
-    std::string const command = std::string(DEM_BIN_DIR) + "/" + application + " " + arguments + " > '" + log.string() + "' 2>&1";
+    std::string const command = (launcher.empty() ? "" : launcher + " ") + std::string(DEM_BIN_DIR) + "/" + application + " " +
+                                arguments + " > '" + log.string() + "' 2>&1";
     int const raw = std::system(command.c_str());
     std::ifstream in(log);
     std::stringstream text;

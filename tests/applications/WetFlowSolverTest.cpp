@@ -217,6 +217,29 @@ TEST(WetFlowSolver, ADryModelNamesTheWetKeywordsItIgnores) {
     EXPECT_EQ(plain.output.find("ignoring"), std::string::npos) << plain.output;
 }
 
+TEST(WetFlowSolver, MoreThreadsThanCoresIsWarnedOf) {
+    // On one core (taskset), `threads 2` waits at every barrier for the thread off the core.
+#ifndef _OPENMP
+    GTEST_SKIP() << "built without OpenMP: one thread whatever `threads` says";
+#endif
+    if (std::system("taskset -c 0 true > /dev/null 2>&1") != 0) GTEST_SKIP() << "no taskset";
+    TemporaryCase run("threadsOverCores");
+    copyCase(tutorial, run.path());
+    auto const control = run.path() / "system" / "controlDict";
+    std::string const plain = readText(control);
+    for (int threads : {2, 1}) {
+        writeText(control, plain + "threads " + std::to_string(threads) + ";\n");
+        for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) {
+            if (t.name != "0") fs::remove_all(t.path);
+        }
+        auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet", "taskset -c 0");
+        ASSERT_EQ(r.status, 0) << r.output;
+        bool const warned = r.output.find("Warning: system/controlDict: threads " + std::to_string(threads) +
+                                          " is more than the 1 core(s)") != std::string::npos;
+        EXPECT_EQ(warned, threads == 2) << r.output;
+    }
+}
+
 TEST(WetFlowSolver, RestartFromAnyTimeFolderIsBitIdentical) {
     TemporaryCase whole("restartWhole");
     writeWetScene(whole.path(), 7);

@@ -21,6 +21,10 @@
 #include <type_traits>
 #include <unordered_map>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace dem::app {
 
 namespace fs = std::filesystem;
@@ -254,6 +258,15 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
                                                                              : "lagged (v_{n+1/2})")
         << "; Verlet skin " << rc.skin << " m\n";
     reportStability(p, granular, capillary, dt, log);
+#ifdef _OPENMP
+    // `threads N` fixes the team: more threads than cores wait at every step's barriers for those
+    // off a core (two 2-thread runs on two cores went 8x slower, README).
+    if (control.threads > omp_get_num_procs()) {
+        log << "Warning: system/controlDict: threads " << control.threads << " is more than the " << omp_get_num_procs()
+            << " core(s) this run may use: each step's threads will wait for those off a core (several times slower); "
+               "threads 0 takes OMP_NUM_THREADS (all cores)\n";
+    }
+#endif
     log << "Running from t = " << t0 << " s (step " << scene.step << ") to endTime " << control.endTime << " s: "
         << rc.endStep - scene.step << " steps, a time folder every " << rc.writeEvery << " steps";
     if (writeByTime) log << " (at the step nearest each multiple of " << control.writeInterval << " s)";
