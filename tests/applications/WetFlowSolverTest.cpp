@@ -37,6 +37,21 @@ std::string header(std::string const& location, std::string const& object) {
 
 bool bitEqual(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+/// Every time folder of the case but 0, so that the next run starts from 0 again.
+void removeRunFolders(fs::path const& root) {
+    for (auto const& t : dem::caseio::CaseDirectory(root).times()) {
+        if (t.name != "0") fs::remove_all(t.path);
+    }
+}
+
+/// The binaryCollision tutorial's two grains in `root`, with a controlDict of the test's own:
+/// dt 1.2e-7 s, ASCII, and `lines` (endTime, writeControl, writeInterval, ...).
+void writeTwoGrainCase(fs::path const& root, std::string const& lines) {
+    copyCase(tutorial, root);
+    writeText(root / "system" / "controlDict",
+              header("system", "controlDict") + "startFrom latestTime;\ndeltaT 1.2e-7;\nwriteFormat ascii;\n" + lines);
+}
+
 template <class Matrix>
 ::testing::AssertionResult matricesBitEqual(Matrix const& a, Matrix const& b, char const* what) {
     if (a.rows() != b.rows() || a.cols() != b.cols()) return ::testing::AssertionFailure() << what << ": sizes differ";
@@ -92,11 +107,7 @@ TEST(WetFlowSolver, TimeFolderNamesSortAsTheStepsTheyHold) {
     // sorts before it, so that latestTime would be step 80. A name stays within half a step of
     // its time instead: 9.6e-06 and 1e-05.
     TemporaryCase run("timeNames");
-    copyCase(tutorial, run.path());
-    writeText(run.path() / "system" / "controlDict",
-              header("system", "controlDict") +
-                  "startFrom latestTime;\nendTime 9.96e-6;\ndeltaT 1.2e-7;\nwriteControl timeStep;\nwriteInterval 80;\n"
-                  "timePrecision 1;\nwriteFormat ascii;\n");
+    writeTwoGrainCase(run.path(), "endTime 9.96e-6;\nwriteControl timeStep;\nwriteInterval 80;\ntimePrecision 1;\n");
     auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
     ASSERT_EQ(r.status, 0) << r.output;
     dem::caseio::CaseDirectory const c(run.path());
@@ -125,11 +136,7 @@ TEST(WetFlowSolver, RunTimeWritesKeepToTheMultiplesOfWriteIntervalThroughARestar
     // (8, 17, 25, 33, 42, 50, 58, 67, 75), not every 8 steps (whose times drift: the 9th at
     // 8.64e-6 s instead of 9e-6 s), and the last step (80).
     TemporaryCase run("runTimeWrites");
-    copyCase(tutorial, run.path());
-    writeText(run.path() / "system" / "controlDict",
-              header("system", "controlDict") +
-                  "startFrom latestTime;\nendTime 9.6e-6;\ndeltaT 1.2e-7;\nwriteControl runTime;\nwriteInterval 1e-6;\n"
-                  "writeFormat ascii;\n");
+    writeTwoGrainCase(run.path(), "endTime 9.6e-6;\nwriteControl runTime;\nwriteInterval 1e-6;\n");
     auto const steps = [&] {
         std::vector<std::int64_t> out;
         for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) {
@@ -209,9 +216,7 @@ TEST(WetFlowSolver, ADryModelNamesTheWetKeywordsItIgnores) {
         << r.output;
     // Without them, no such line.
     writeText(run.path() / "constant" / "capillaryProperties", header("constant", "capillaryProperties") + "model none;\n");
-    for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) {
-        if (t.name != "0") fs::remove_all(t.path);
-    }
+    removeRunFolders(run.path());
     auto const plain = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
     ASSERT_EQ(plain.status, 0) << plain.output;
     EXPECT_EQ(plain.output.find("ignoring"), std::string::npos) << plain.output;
@@ -229,9 +234,7 @@ TEST(WetFlowSolver, MoreThreadsThanCoresIsWarnedOf) {
     std::string const plain = readText(control);
     for (int threads : {2, 1}) {
         writeText(control, plain + "threads " + std::to_string(threads) + ";\n");
-        for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) {
-            if (t.name != "0") fs::remove_all(t.path);
-        }
+        removeRunFolders(run.path());
         auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet", "taskset -c 0");
         ASSERT_EQ(r.status, 0) << r.output;
         bool const warned = r.output.find("Warning: system/controlDict: threads " + std::to_string(threads) +
