@@ -290,6 +290,42 @@ TEST(WetFlowSolver, RestartFromAnyTimeFolderIsBitIdentical) {
     }
 }
 
+TEST(WetFlowSolver, PerturbStartsAnotherRealizationOfTheSameFlow) {
+    // -perturb K: the same K gives the same run bit for bit, another K (or none) another run, all
+    // the same flow to far below a grain's size; the log names the realization.
+    auto const endOf = [](std::string const& name, std::string const& option) {
+        TemporaryCase run(name);
+        writeWetScene(run.path(), 7);
+        auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet " + option);
+        EXPECT_EQ(r.status, 0) << r.output;
+        EXPECT_EQ(r.output.find("Realization ") != std::string::npos, !option.empty()) << r.output;
+        auto const latest = dem::caseio::CaseDirectory(run.path()).latestTime();
+        return latest ? dem::vtkio::readParticles(latest->path / "particles.vtp").particles : dem::ParticleArrays{};
+    };
+    auto const plain = endOf("perturbNone", "");
+    auto const one = endOf("perturbOne", "-perturb 1");
+    auto const oneAgain = endOf("perturbOneAgain", "-perturb 1");
+    auto const two = endOf("perturbTwo", "-perturb 2");
+    ASSERT_EQ(plain.size(), 64);
+    ASSERT_EQ(one.size(), 64);
+    ASSERT_EQ(two.size(), 64);
+    EXPECT_TRUE(matricesBitEqual(one.position, oneAgain.position, "position, -perturb 1 twice"));
+    EXPECT_TRUE(matricesBitEqual(one.velocity, oneAgain.velocity, "velocity, -perturb 1 twice"));
+    EXPECT_FALSE(matricesBitEqual(one.position, plain.position, "position"));
+    EXPECT_FALSE(matricesBitEqual(one.position, two.position, "position"));
+    EXPECT_LT((one.position - plain.position).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((one.position - two.position).cwiseAbs().maxCoeff(), 1e-9);
+    // Fixed grains are not moved.
+    for (dem::Index i = 0; i < plain.size(); ++i) {
+        if (plain.fixed[static_cast<std::size_t>(i)] != 0) {
+            EXPECT_TRUE(matricesBitEqual(Eigen::Vector3d(one.position.col(i)), Eigen::Vector3d(plain.position.col(i)), "fixed"));
+        }
+    }
+    auto const bad = runApplication("wetFlowSolver", "-perturb 0");
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.output.find("-perturb 0: expected a whole number K >= 1"), std::string::npos) << bad.output;
+}
+
 TEST(WetFlowSolver, RestartWithTwoThreadsFollowsTheThreadedRun) {
     // issue 7: a restart reproduces the uninterrupted run with threads too (two threads forced,
     // so the threaded pair loop runs even on this small scene).

@@ -66,12 +66,13 @@ if command -v gnuplot > /dev/null; then check "the plot is drawn" test -s "$out/
 "$tool" -c "$work/flow" -o "$out" > /dev/null 2>&1
 check "a second call with the same OUT is refused" test $? -eq 1
 
-# Two realizations per factor: the second with `threads 2`, the errors no smaller than one run's.
+# Two realizations per factor: the second with `-perturb 2`, the errors no smaller than one run's.
 out2="$work/out2"
 "$tool" -c "$work/flow" -o "$out2" -t 0.0006 -f "1 2" -r 2 -w 4 -B 3 > "$work/run2.log" 2>&1
 check "two realizations of two factors run (exit 0)" test $? -eq 0 || cat "$work/run2.log"
-check "the second realization runs with threads 2" grep -qE "^threads 2;" "$out2/dt0_2_r2/system/controlDict"
-check "the first with threads 1" grep -qE "^threads 1;" "$out2/dt0_2/system/controlDict"
+check "the second realization starts perturbed (-perturb 2)" grep -q "^Realization 2: the start velocities perturbed" "$out2/dt0_2_r2/log.wetFlowSolver"
+check "the first does not" bash -c "! grep -q '^Realization' '$out2/dt0_2/log.wetFlowSolver'"
+for r in dt0_2 dt0_2_r2; do check "$r runs on one thread" grep -qE "^threads 1;" "$out2/$r/system/controlDict"; done
 check "the first realizations are the single runs' (same bits)" \
     cmp -s "$out/dt0_2/postProcessing/energy/energy.dat" "$out2/dt0_2/postProcessing/energy/energy.dat"
 check "the realizations differ in their last bits" \

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -79,6 +80,23 @@ Index stepsFor(double interval, double dt, std::string const& what, std::ostream
             << " steps (" << static_cast<double>(steps) * dt << " s)\n";
     }
     return steps;
+}
+
+/// Realization `seed` of an ensemble (FlowRunOptions::perturb): v *= 1 + 1e-12 u per component of
+/// every mobile grain, u = 2 r - 1 with r the top 53 bits of a 64-bit Mersenne twister (the same
+/// numbers on every platform, unlike std::uniform_real_distribution).
+void perturbVelocities(ParticleArrays& p, long long seed, std::ostream& log) {
+    constexpr double relative = 1e-12;
+    std::mt19937_64 random(static_cast<std::uint64_t>(seed));
+    for (Index i = 0; i < p.size(); ++i) {
+        if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
+        for (int d = 0; d < 3; ++d) {
+            double const u = 2.0 * std::ldexp(static_cast<double>(random() >> 11), -53) - 1.0;
+            p.velocity(d, i) *= 1.0 + relative * u;
+        }
+    }
+    log << "Realization " << seed << ": the start velocities perturbed by up to " << relative
+        << " of themselves (-perturb; leave it out to restart this realization)\n";
 }
 
 /// The start's overlaps, checked before anything is written: a pair (at least one of them mobile)
@@ -207,6 +225,7 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
     }
 
     checkInitialOverlaps(p, box, control.maxOverlap, start.name);
+    if (options.perturb > 0) perturbVelocities(p, options.perturb, log);
 
     // The clock: keep the origin of the uninterrupted run unless dt was changed since.
     double const fileTime = start.value;

@@ -11,6 +11,10 @@ namespace dem::app {
 
 struct FlowRunOptions {
     bool quiet = false;  ///< no progress lines (tests)
+    /// Realization K >= 1 of an ensemble (0: none): each mobile grain's start velocity, component
+    /// by component, times 1 + 1e-12 u, u uniform in [-1, 1) from seed K. The flow's chaos makes of
+    /// it another realization of the same start; for a restart of that realization leave it out.
+    long long perturb = 0;
 };
 
 /// Exit status: 0 done, 3 numerical failure (message on err). InputError propagates.
