@@ -15,8 +15,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <ostream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -280,8 +280,8 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
 #ifdef _OPENMP
     // `threads N` fixes the team: more threads than cores wait at every step's barriers for those
     // off a core (two 2-thread runs on two cores went 8x slower, README).
-    if (control.threads > omp_get_num_procs()) {
-        log << "Warning: system/controlDict: threads " << control.threads << " is more than the " << omp_get_num_procs()
+    if (int const cores = omp_get_num_procs(); control.threads > cores) {
+        log << "Warning: system/controlDict: threads " << control.threads << " is more than the " << cores
             << " core(s) this run may use: each step's threads will wait for those off a core (several times slower); "
                "threads 0 takes OMP_NUM_THREADS (all cores)\n";
     }
