@@ -1,6 +1,6 @@
 // Micro-benchmarks (Google Benchmark) of the step's kernels on a developed chute of 4,000 mobile
 // grains (ChuteScene.hpp), or on a case's state (DEM_BENCH_DRY_CASE, DEM_BENCH_WET_CASE): the dry and the wet pair kernel, the neighbour rebuild (as given and sorted in space), the
-// integrator, and one whole step. Items per second are listed pairs (kernels, rebuild) or grains
+// integrator (two passes, or one between joined steps), one whole step and 16 joined ones. Items per second are listed pairs (kernels, rebuild) or grains
 // (integrator, step). Not a test: run by hand, e.g.
 //   build/benchmarks/microBenchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only
 
@@ -96,13 +96,19 @@ void sortedRebuild(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<long long>(list.pairCount()));
 }
 
-void integrator(benchmark::State& state) {
+/// The developed dry chute with test forces and torques on its grains, for the integrator's passes.
+solver::Scene loadedChute() {
     solver::Scene s = developed<contact::DryContact>();
+    s.particles.force.setRandom();
+    s.particles.torque.setRandom();
+    s.particles.force *= 1e-6;
+    s.particles.torque *= 1e-12;
+    return s;
+}
+
+void integrator(benchmark::State& state) {
+    solver::Scene s = loadedChute();
     auto& p = s.particles;
-    p.force.setRandom();
-    p.torque.setRandom();
-    p.force *= 1e-6;
-    p.torque *= 1e-12;
     integrate::VelocityVerlet vv;
     Eigen::Matrix3Xd v, w;
     boundary::Gravity const none{};
@@ -123,29 +129,31 @@ void integrator(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * p.size());
 }
 
-/// The fused passes the time loop uses (beginStep, endStep), against the separate ones above.
+/// The fused passes the time loop uses (beginStep, endStep), against the separate ones above;
+/// `joined`: the one pass of TimeLoop::advanceSteps between steps instead, the last step's end
+/// and the next one's first pass grain by grain (beginStep with finishGravity).
+template <bool joined>
 void integratorFused(benchmark::State& state) {
-    solver::Scene s = developed<contact::DryContact>();
+    solver::Scene s = loadedChute();
     auto& p = s.particles;
-    p.force.setRandom();
-    p.torque.setRandom();
-    p.force *= 1e-6;
-    p.torque *= 1e-12;
     integrate::VelocityVerlet vv;
     Eigen::Matrix3Xd v(3, p.size()), w(3, p.size());
     Eigen::Vector3d const g(0.0, 0.0, 0.0);
     for (auto _ : state) {
         Eigen::Matrix3Xd const f = p.force, t = p.torque;  // as above
-        vv.beginStep(p, 1e-12, s.box, v, w);
+        vv.beginStep(p, 1e-12, s.box, v, w, 0, -1, nullptr, joined ? &g : nullptr);
         p.force = f;
         p.torque = t;
-        vv.endStep(p, 1e-12, g);
+        if (!joined) vv.endStep(p, 1e-12, g);
         benchmark::ClobberMemory();
     }
     state.SetItemsProcessed(state.iterations() * p.size());
 }
 
-template <class Law>
+/// One whole step per iteration (advance()), or with `steps` > 1 that many at a time
+/// (TimeLoop::advanceSteps, as wetFlowSolver runs between its observations: each step's end
+/// joins the next step's first pass).
+template <class Law, Index steps = 1>
 void wholeStep(benchmark::State& state) {
     solver::Scene s = developed<Law>();
     solver::RunControl c;
@@ -154,8 +162,11 @@ void wholeStep(benchmark::State& state) {
     c.endStep = 1 << 30;
     solver::TimeLoop<Law> loop(bench::paperLaw<Law>(), c, s);
     loop.sortGrainsInSpace(true);
-    for (auto _ : state) loop.advance();
-    state.SetItemsProcessed(state.iterations() * s.particles.mobileCount());
+    for (auto _ : state) {
+        if constexpr (steps == 1) loop.advance();
+        else loop.advanceSteps(steps);
+    }
+    state.SetItemsProcessed(state.iterations() * steps * s.particles.mobileCount());
 }
 
 }  // namespace
@@ -165,8 +176,11 @@ BENCHMARK(pairKernel<dem::contact::WetContact>)->Name("pairKernel/wet")->Unit(be
 BENCHMARK(rebuild)->Name("neighbourRebuild/wet")->Unit(benchmark::kMicrosecond);
 BENCHMARK(sortedRebuild)->Name("neighbourRebuild/wetSorted")->Unit(benchmark::kMicrosecond);
 BENCHMARK(integrator)->Name("integrator/separate")->Unit(benchmark::kMicrosecond);
-BENCHMARK(integratorFused)->Name("integrator/fused")->Unit(benchmark::kMicrosecond);
+BENCHMARK(integratorFused<false>)->Name("integrator/fused")->Unit(benchmark::kMicrosecond);
+BENCHMARK(integratorFused<true>)->Name("integrator/joined")->Unit(benchmark::kMicrosecond);
 BENCHMARK(wholeStep<dem::contact::DryContact>)->Name("step/dry")->Unit(benchmark::kMicrosecond);
 BENCHMARK(wholeStep<dem::contact::WetContact>)->Name("step/wet")->Unit(benchmark::kMicrosecond);
+BENCHMARK(wholeStep<dem::contact::DryContact, 16>)->Name("steps16/dry")->Unit(benchmark::kMicrosecond);
+BENCHMARK(wholeStep<dem::contact::WetContact, 16>)->Name("steps16/wet")->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

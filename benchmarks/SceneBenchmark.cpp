@@ -152,10 +152,7 @@ void benchmark(char const* name, Options const& o, std::string const& caseDir) {
         loop.sortGrainsInSpace(o.sort);
         double pairSteps = 0.0;
         auto const t0 = std::chrono::steady_clock::now();
-        for (Index s = 0; s < o.steps; ++s) {
-            loop.advance();
-            pairSteps += static_cast<double>(loop.neighbours().pairCount());
-        }
+        loop.advanceSteps(o.steps, [&] { pairSteps += static_cast<double>(loop.neighbours().pairCount()); });
         double const seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         wall.push_back(seconds);
         stepRate.push_back(static_cast<double>(mobile) * static_cast<double>(o.steps) / seconds);

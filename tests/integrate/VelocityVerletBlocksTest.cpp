@@ -35,6 +35,16 @@ ParticleArrays randomGrains(Index n, unsigned seed) {
     return p;
 }
 
+/// The 1 cm periodic box of randomGrains, gravity at an angle, the paper's time step.
+Box periodicBox() {
+    Box box;
+    box.periodX = box.periodY = 0.01;
+    return box;
+}
+Eigen::Vector3d const tiltedGravity(4.1, 0.0, -8.9);
+constexpr double stepLength = 1.2e-7;
+constexpr auto dampingModes = {integrate::DampingVelocity::predicted, integrate::DampingVelocity::lagged};
+
 void expectSame(ParticleArrays const& a, ParticleArrays const& b, char const* what) {
     EXPECT_EQ(a.position, b.position) << what;
     EXPECT_EQ(a.velocity, b.velocity) << what;
@@ -45,11 +55,10 @@ void expectSame(ParticleArrays const& a, ParticleArrays const& b, char const* wh
 
 TEST(VelocityVerletBlocks, AnyCutGivesTheBitsOfOneWholePass) {
     Index const n = 101;
-    Box box;
-    box.periodX = box.periodY = 0.01;
-    Eigen::Vector3d const g(4.1, 0.0, -8.9);
-    double const dt = 1.2e-7;
-    for (auto mode : {integrate::DampingVelocity::predicted, integrate::DampingVelocity::lagged}) {
+    Box const box = periodicBox();
+    Eigen::Vector3d const& g = tiltedGravity;
+    double const dt = stepLength;
+    for (auto mode : dampingModes) {
         integrate::VelocityVerlet vv;
         vv.dampingVelocity = mode;
         ParticleArrays whole = randomGrains(n, 7);
@@ -110,6 +119,39 @@ TEST(VelocityVerletBlocks, FusedPassesAreTheSeparateOnes) {
     vv.secondHalf(separate, dt);
     EXPECT_EQ(fused.velocity, separate.velocity);
     EXPECT_EQ(fused.angularVelocity, separate.angularVelocity);
+}
+
+TEST(VelocityVerletBlocks, FinishingTheLastStepInTheFirstPassIsBothPasses) {
+    // beginStep with finishGravity: endStep of the last step and beginStep of the next, grain
+    // by grain in one pass (TimeLoop::advanceSteps), the bits of the two passes, on any cut.
+    Index const n = 101;
+    for (auto mode : dampingModes) {
+        integrate::VelocityVerlet vv;
+        vv.dampingVelocity = mode;
+        ParticleArrays const start = randomGrains(n, 31);
+        ParticleArrays twoPasses = start;
+        Eigen::Matrix3Xd vTwo(3, n), wTwo(3, n);
+        Eigen::Matrix3Xd const reference = start.position;
+        vv.endStep(twoPasses, stepLength, tiltedGravity);
+        double const largestTwo = vv.beginStep(twoPasses, stepLength, periodicBox(), vTwo, wTwo, 0, -1, reference.data());
+        for (Index cut : {Index{0}, Index{37}, Index{100}}) {
+            ParticleArrays onePass = start;
+            Eigen::Matrix3Xd v(3, n), w(3, n);
+            double const a = vv.beginStep(onePass, stepLength, periodicBox(), v, w, cut, n, reference.data(), &tiltedGravity);
+            double const b = vv.beginStep(onePass, stepLength, periodicBox(), v, w, 0, cut, reference.data(), &tiltedGravity);
+            expectSame(onePass, twoPasses, "finished in the first pass");
+            EXPECT_EQ(std::max(a, b), largestTwo);
+            if (mode == integrate::DampingVelocity::predicted) {
+                EXPECT_EQ(v, vTwo);
+                EXPECT_EQ(w, wTwo);
+            }
+        }
+        // And it did finish the step: without finishGravity the velocities differ.
+        ParticleArrays unfinished = start;
+        Eigen::Matrix3Xd v(3, n), w(3, n);
+        vv.beginStep(unfinished, stepLength, periodicBox(), v, w);
+        EXPECT_NE(unfinished.velocity, twoPasses.velocity);
+    }
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // A dry and a wet scene of a few hundred grains on a base of fixed grains in a periodic box,
 // tilted to 25 deg (the paper's middle angle), run for a few thousand steps through
 // TimeLoop::run: the loop keeps every grain, never fails, the grains stay above the base, the
-// kinetic energy grows from rest, and only the wet law makes liquid bridges.
+// kinetic energy grows from rest, and only the wet law makes liquid bridges. And steps joined
+// (TimeLoop::advanceSteps, run) give the bits of single steps.
 
 #include "dem/contact/Laws.hpp"
 #include "dem/contact/PaperLaw.hpp"
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -156,6 +158,72 @@ void checkChute(char const* name, bool wet) {
         EXPECT_EQ(out.mostBridges, 0u) << name;
     }
 }
+
+/// The grains and the pair history of two runs, bit for bit.
+void expectSameRun(solver::Scene const& a, solver::Scene const& b, neighbour::VerletList const& la, neighbour::VerletList const& lb,
+                   char const* what) {
+    EXPECT_EQ(a.step, b.step) << what;
+    EXPECT_EQ(a.particles.id, b.particles.id) << what;
+    EXPECT_EQ(a.particles.position, b.particles.position) << what;
+    EXPECT_EQ(a.particles.velocity, b.particles.velocity) << what;
+    EXPECT_EQ(a.particles.angularVelocity, b.particles.angularVelocity) << what;
+    EXPECT_EQ(a.particles.force, b.particles.force) << what;
+    EXPECT_EQ(a.particles.torque, b.particles.torque) << what;
+    ASSERT_EQ(la.pairCount(), lb.pairCount()) << what;
+    EXPECT_EQ(la.neighbours(), lb.neighbours()) << what;
+    for (std::size_t k = 0; k < la.pairCount(); ++k) {
+        auto const &s = la.states()[k], &t = lb.states()[k];
+        ASSERT_TRUE(s.tangentialSpring == t.tangentialSpring && s.bridge == t.bridge && s.contact == t.contact) << what << ": pair " << k;
+    }
+}
+
+/// advanceSteps (each step's end left to the next step's first pass) and run (the same, but for
+/// the steps the observers look at) against one advance() per step: the same bits, on one thread
+/// and on two blocks, with list rebuilds and the grains sorted in space at each.
+template <class Law>
+void checkStepsJoined(char const* name, bool wet) {
+    for (int threads : {1, 2}) {
+        solver::RunControl control;
+        control.deltaT = dt;
+        control.endStep = 2000;
+        control.energyEvery = 600;  // observed steps between joined ones
+        control.checkEvery = 500;
+        control.skin = 0.02e-3;
+        solver::Scene single = chuteScene(wet ? 21u : 22u);
+        // Moving at up to 0.1 m/s: the list is rebuilt (and the grains sorted) within the run.
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(-0.1, 0.1);
+        for (Index i = 0; i < single.particles.size(); ++i) {
+            if (single.particles.fixed[static_cast<std::size_t>(i)] == 0) single.particles.velocity.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+        }
+        solver::Scene joined = single, observed = single;
+        auto const make = [&](solver::Scene& s) {
+            auto loop = std::make_unique<solver::TimeLoop<Law>>(paperLaw<Law>(), control, s);
+            loop->sortGrainsInSpace(true);
+            loop->setThreads(threads);
+            return loop;
+        };
+        auto a = make(single), b = make(joined), c = make(observed);
+        for (Index k = 0; k < control.endStep; ++k) a->advance();
+        b->advanceSteps(control.endStep);
+        std::vector<Index> energySteps;
+        solver::Observers observers;
+        observers.energy = [&](solver::EnergySample const& e) { energySteps.push_back(e.step); };
+        c->run(observers);
+        EXPECT_GT(a->neighbours().buildCount(), 2) << name;
+        EXPECT_EQ(a->neighbours().threadCount(), threads) << name;
+        expectSameRun(single, joined, a->neighbours(), b->neighbours(), name);
+        expectSameRun(single, observed, a->neighbours(), c->neighbours(), name);
+        EXPECT_EQ(energySteps, (std::vector<Index>{600, 1200, 1800})) << name;
+        if (wet) {
+            EXPECT_GT(a->neighbours().bridgeCount(), 0u) << name;
+        }
+    }
+}
+
+TEST(ChuteStart, JoinedStepsGiveTheBitsOfSingleStepsDry) { checkStepsJoined<contact::DryContact>("dry", false); }
+
+TEST(ChuteStart, JoinedStepsGiveTheBitsOfSingleStepsWet) { checkStepsJoined<contact::WetContact>("wet", true); }
 
 TEST(ChuteStart, DryScene) {
     static_assert(!contact::DryContact::hasCohesion, "the dry run's law has no bridges");

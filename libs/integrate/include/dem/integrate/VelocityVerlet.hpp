@@ -62,10 +62,17 @@ struct VelocityVerlet {
     /// With `reference` (positions of p's size, the neighbour list's at its build), it returns the
     /// largest squared displacement of these grains from them (Box::displacement) after the wrap:
     /// the list's rebuild check without a pass of its own over the positions. Else 0.
+    /// With `finishGravity`, each grain first gets the end of the previous step (endStep's
+    /// arithmetic with that gravity, the same bits): the two passes of consecutive steps as one,
+    /// where nothing looks at the grains in between (TimeLoop::advanceSteps).
     double beginStep(ParticleArrays& p, double dt, Box const& box, Eigen::Matrix3Xd& velocity,
                      Eigen::Matrix3Xd& angularVelocity, Index begin = 0, Index end = -1,
-                     double const* reference = nullptr) const {
+                     double const* reference = nullptr, Eigen::Vector3d const* finishGravity = nullptr) const {
         double const half = 0.5 * dt;
+        bool const finish = finishGravity != nullptr;
+        double const g[3] = {finish ? finishGravity->x() : 0.0, finish ? finishGravity->y() : 0.0,
+                             finish ? finishGravity->z() : 0.0};
+        double const* __restrict__ const m = p.mass.data();
         bool const predict = dampingVelocity == DampingVelocity::predicted;
         bool const px = box.periodicX(), py = box.periodicY();
         double const lx = box.periodX, ly = box.periodY;
@@ -86,6 +93,7 @@ struct VelocityVerlet {
             Index const a = 3 * i;
             if (fixed[i] == 0) {
                 double const km = half * im[i], ki = half * ii[i];
+                if (finish) finishGrain(i, km, ki, g, m, v, w, f, t);
                 for (int d = 0; d < 3; ++d) {
                     v[a + d] += km * f[a + d];
                     w[a + d] += ki * t[a + d];
@@ -130,13 +138,19 @@ struct VelocityVerlet {
         double const g[3] = {gravity.x(), gravity.y(), gravity.z()};
         for (Index i = begin; i < (end < 0 ? n : end); ++i) {
             if (fixed[i] != 0) continue;
-            Index const a = 3 * i;
-            double const km = half * im[i], ki = half * ii[i];
-            for (int d = 0; d < 3; ++d) {
-                f[a + d] += m[i] * g[d];
-                v[a + d] += km * f[a + d];
-                w[a + d] += ki * t[a + d];
-            }
+            finishGrain(i, half * im[i], half * ii[i], g, m, v, w, f, t);
+        }
+    }
+
+    /// endStep's arithmetic on mobile grain i: F += m g, then v += dt/2 F/m, w += dt/2 tau/I
+    /// (km = dt/2 / m, ki = dt/2 / I).
+    static void finishGrain(Index i, double km, double ki, double const* g, double const* __restrict__ m, double* __restrict__ v,
+                            double* __restrict__ w, double* __restrict__ f, double const* __restrict__ t) {
+        Index const a = 3 * i;
+        for (int d = 0; d < 3; ++d) {
+            f[a + d] += m[i] * g[d];
+            v[a + d] += km * f[a + d];
+            w[a + d] += ki * t[a + d];
         }
     }
 

@@ -4,7 +4,8 @@
 /// Verlet::run):
 ///   firstHalf -> wrap -> rebuildIfNeeded -> computeForces -> secondHalf -> observe
 /// (firstHalf, wrap, the dashpot velocities and the cleared accumulators are one pass over the
-/// grains, VelocityVerlet::beginStep; gravity and secondHalf another, endStep).
+/// grains, VelocityVerlet::beginStep; gravity and secondHalf another, endStep, which joins the
+/// next step's beginStep where nothing looks at the grains in between: run, advanceSteps).
 /// The loop knows no file format: frames, energy samples and progress go to callbacks.
 
 #include "dem/core/SampleMeans.hpp"
@@ -150,7 +151,24 @@ public:
     }
 
     /// One step: the named phases, with per-pair forces kept when `record` is given.
-    void advance(neighbour::PairForceRecord* record = nullptr) {
+    void advance(neighbour::PairForceRecord* record = nullptr) { advanceOne(record, true); }
+
+    /// `count` steps, the same bits as `count` calls of advance(): the end of each step but the
+    /// last (gravity and the second half kick) goes into the first pass of the next, one pass
+    /// over the grains instead of two, since nothing looks at the grains in between.
+    /// `afterEach()` is called after every step: it may look at the neighbour list and the
+    /// statistics, not at the grains (whose step may not have ended yet).
+    template <class AfterEach = void (*)()>
+    void advanceSteps(Index count, AfterEach&& afterEach = [] {}) {
+        for (Index k = 0; k < count; ++k) {
+            advanceOne(nullptr, k + 1 == count);
+            afterEach();
+        }
+    }
+
+private:
+    /// One step; `finish` false leaves its end (endStep) to the next step's first pass.
+    void advanceOne(neighbour::PairForceRecord* record, bool finish) {
         auto& p = scene_.particles;
         double const dt = control_.deltaT;
         timed(integratePhase, [&] {
@@ -163,29 +181,39 @@ public:
             auto const& reference = list_.referencePositions();
             double const* const r = reference.cols() == p.size() ? reference.data() : nullptr;
             blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), 0.0);
+            Eigen::Vector3d const* const finishGravity = endPending_ ? &scene_.gravity.acceleration : nullptr;
             forEachBlock([&](Index block, Index begin, Index end) {
                 blockDisplacement_[static_cast<std::size_t>(block)] = integrator_.beginStep(
-                    p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin, end, r);
+                    p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin, end, r, finishGravity);
             });
+            endPending_ = false;
         });
         timed(neighbourPhase, [&] { rebuildIfNeeded(); });
         timed(forcesPhase, [&] { computeForces(record); });
-        timed(integratePhase, [&] {
-            forEachBlock([&](Index, Index begin, Index end) {
-                integrator_.endStep(p, dt, scene_.gravity.acceleration, begin, end);  // gravity, then secondHalf
+        // The step's end waits for the next step's first pass unless something may look at the
+        // grains first: the caller, the state checks, a failing overlap check, or moving walls.
+        bool const checkDue = control_.checkEvery > 0 && (scene_.step + 1) % control_.checkEvery == 0;
+        if (finish || checkDue || Walls::active || stats_.largestOverlapRatio > control_.maxOverlapRatio) {
+            timed(integratePhase, [&] {
+                forEachBlock([&](Index, Index begin, Index end) {
+                    integrator_.endStep(p, dt, scene_.gravity.acceleration, begin, end);  // gravity, then secondHalf
+                });
+                if constexpr (Walls::active) walls_.move(dt);
             });
-            if constexpr (Walls::active) walls_.move(dt);
-        });
+        } else {
+            endPending_ = true;
+        }
         ++scene_.step;
         timed(checksPhase, [&] {
             checkOverlap();
-            if (control_.checkEvery > 0 && scene_.step % control_.checkEvery == 0) {
+            if (checkDue) {
                 checkState();
                 checkEnergy();
             }
         });
     }
 
+public:
     /// Whether step s is on the write schedule (RunControl::writeEvery, writeTimeInterval): with a
     /// time interval I, s is the step nearest k I for k = round(t(s) / I).
     bool isWriteStep(Index s) const {
@@ -207,7 +235,10 @@ public:
         while (scene_.step < control_.endStep) {
             Index const next = scene_.step + 1;
             bool const writeNow = static_cast<bool>(observers.write) && (isWriteStep(next) || next == control_.endStep);
-            advance(writeNow ? &record : nullptr);
+            // Whether anything below looks at the grains after this step (else its end joins the next step's first pass).
+            bool const energyNow = control_.energyEvery > 0 && next % control_.energyEvery == 0 && (observers.energy || observers.stopWhen);
+            bool const progressNow = static_cast<bool>(observers.progress) && (next & 63) == 0;
+            advanceOne(writeNow ? &record : nullptr, writeNow || energyNow || progressNow || next == control_.endStep);
             if (writeNow) {
                 timed(observePhase, [&] {
                     checkState();  // never write a broken state
@@ -472,6 +503,7 @@ private:
     PhaseTimes times_;
     bool rebuildNext_ = true;
     bool spatialSort_ = false;
+    bool endPending_ = false;  ///< the last step's end (endStep) is left to the next step's first pass
     Index mobile_ = 0;
     long long energyChecks_ = 0;
     Index lastEnergyStep_ = 0;
