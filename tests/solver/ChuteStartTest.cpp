@@ -225,6 +225,44 @@ TEST(ChuteStart, JoinedStepsGiveTheBitsOfSingleStepsDry) { checkStepsJoined<cont
 
 TEST(ChuteStart, JoinedStepsGiveTheBitsOfSingleStepsWet) { checkStepsJoined<contact::WetContact>("wet", true); }
 
+TEST(ChuteStart, TheListIsRebuiltJustWhenAGrainHasMovedHalfTheSkin) {
+    // Step by step, against the positions at the last build: a rebuild exactly at the steps
+    // where the largest displacement (by brute force) first exceeds skin/2, as the first pass of
+    // each step measures it (VelocityVerlet::beginStep, in each block) for the time loop.
+    solver::RunControl control;
+    control.deltaT = dt;
+    control.endStep = 3000;
+    control.skin = 0.01e-3;
+    solver::Scene scene = chuteScene(23u);
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> u(-0.1, 0.1);
+    auto& p = scene.particles;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (p.fixed[static_cast<std::size_t>(i)] == 0) p.velocity.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    }
+    solver::TimeLoop<contact::DryContact> loop(paperLaw<contact::DryContact>(), control, scene);
+    loop.advance();  // the first step rebuilds in any case
+    int rebuilds = 0;
+    double closest = 1.0;  // the nearest any step without a rebuild came to the limit, as a share of it
+    double const limit = 0.5 * control.skin;
+    while (scene.step < control.endStep) {
+        Eigen::Matrix3Xd const reference = loop.neighbours().referencePositions();
+        long long const builds = loop.neighbours().buildCount();
+        loop.advance();
+        double largest = 0.0;
+        for (Index i = 0; i < p.size(); ++i) largest = std::max(largest, scene.box.minimumImage(p.position.col(i) - reference.col(i)).norm());
+        if (loop.neighbours().buildCount() > builds) {
+            ++rebuilds;
+            EXPECT_GT(largest, limit) << "step " << scene.step;
+        } else {
+            EXPECT_LE(largest, limit) << "step " << scene.step;
+            closest = std::min(closest, 1.0 - largest / limit);
+        }
+    }
+    EXPECT_GE(rebuilds, 4);
+    EXPECT_LT(closest, 0.01);  // steps just short of the limit were tested
+}
+
 TEST(ChuteStart, DryScene) {
     static_assert(!contact::DryContact::hasCohesion, "the dry run's law has no bridges");
     checkChute<contact::DryContact>("dry", false);
