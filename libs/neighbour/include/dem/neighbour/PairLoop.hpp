@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -107,6 +108,36 @@ inline constexpr long long bridgeBits = 0xffLL << (8 * (offsetof(PairState, brid
 inline constexpr long long contactBits = 0xffLL << (8 * (offsetof(PairState, contact) % 8));
 }  // namespace stateWords
 
+/// The numbers of 8 lanes' row grains i where they lie within 8 grains of the first lane's,
+/// `first` (and first + 8 <= the grain count): one plain load of 8 entries (or 3 of 24) and
+/// permutes instead of a gather per array. Lanes outside `valid` get `fallback`.
+struct NearbyRows {
+    __m512i local, local3;  ///< i - first and 3 (i - first), 64-bit
+    std::int32_t first;
+    __mmask8 valid;
+    NearbyRows(std::int32_t firstRow, __m256i i, __mmask8 lanes) : first(firstRow), valid(lanes) {
+        __m256i const l = _mm256_sub_epi32(i, _mm256_set1_epi32(first));
+        local = _mm512_cvtepi32_epi64(l);
+        local3 = _mm512_cvtepi32_epi64(_mm256_add_epi32(l, _mm256_add_epi32(l, l)));
+    }
+    /// a[i] of each lane.
+    __m512d scalar(double const* a, __m512d fallback) const {
+        return _mm512_mask_mov_pd(fallback, valid, _mm512_permutexvar_pd(local, _mm512_loadu_pd(a + first)));
+    }
+    /// a[3 i + c], c = 0, 1, 2, of each lane.
+    void triple(double const* a, __m512d fallback, __m512d out[3]) const {
+        double const* const w = a + 3 * static_cast<std::ptrdiff_t>(first);
+        __m512d const a0 = _mm512_loadu_pd(w), a1 = _mm512_loadu_pd(w + 8), a2 = _mm512_loadu_pd(w + 16);
+        // Entry idx (0 .. 23) of the 24 doubles: from a0, a1 below 16, from a2 above.
+        for (int c = 0; c < 3; ++c) {
+            __m512i const idx = _mm512_add_epi64(local3, _mm512_set1_epi64(c));
+            __m512d const picked = _mm512_mask_blend_pd(_mm512_cmpge_epi64_mask(idx, _mm512_set1_epi64(16)),
+                                                        _mm512_permutex2var_pd(a0, idx, a1), _mm512_permutexvar_pd(idx, a2));
+            out[c] = _mm512_mask_mov_pd(fallback, valid, picked);
+        }
+    }
+};
+
 /// The batched loop's scan with AVX-512, 8 listed pairs at a time across rows (VerletList::rows):
 /// the same tests as the scalar scan (pairRowsBatched) on the same numbers, each batch's pairs
 /// compressed into its end by a mask instead of written one by one at both ends (a wet law's scan
@@ -160,19 +191,13 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
         __m512d xi, yi, zi, ri;
         std::int32_t const r0 = rowOf[k0];
         if (rowOf[k0 + 7 - __builtin_clz(valid) + 24] - r0 < 8 && r0 + 8 <= grains) [[likely]] {
-            double const* const w = x + 3 * static_cast<std::ptrdiff_t>(r0);
-            __m512d const a0 = _mm512_loadu_pd(w), a1 = _mm512_loadu_pd(w + 8), a2 = _mm512_loadu_pd(w + 16);
-            __m256i const local = _mm256_sub_epi32(i, _mm256_set1_epi32(r0));
-            __m512i const l3 = _mm512_cvtepi32_epi64(_mm256_add_epi32(local, _mm256_add_epi32(local, local)));
-            // Entry idx (0 .. 23) of the 24 doubles x[3 r0 ..): from a0, a1 below 16, from a2 above.
-            auto const pick = [&](__m512i idx) {
-                return _mm512_mask_blend_pd(_mm512_cmpge_epi64_mask(idx, _mm512_set1_epi64(16)), _mm512_permutex2var_pd(a0, idx, a1),
-                                            _mm512_permutexvar_pd(idx, a2));
-            };
-            xi = pick(l3);
-            yi = pick(_mm512_add_epi64(l3, _mm512_set1_epi64(1)));
-            zi = pick(_mm512_add_epi64(l3, _mm512_set1_epi64(2)));
-            ri = _mm512_permutexvar_pd(_mm512_cvtepi32_epi64(local), _mm512_loadu_pd(radius + r0));
+            NearbyRows const rows(r0, i, 0xff);
+            __m512d xyz[3];
+            rows.triple(x, zero, xyz);
+            xi = xyz[0];
+            yi = xyz[1];
+            zi = xyz[2];
+            ri = rows.scalar(radius, zero);
         } else {
             __m256i const i3 = _mm256_add_epi32(i, _mm256_add_epi32(i, i));
             xi = _mm512_mask_i32gather_pd(zero, valid, i3, x, 8);
@@ -245,9 +270,11 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
 /// gathered (no round trip through the batch); a bridge batch calls neither. Paired medians of 7
 /// to 9 alternated 1,000-step runs, full-size flows, one thread: the contact batch's gathers
 /// wet 1.056x, dry 1.03x; the bridge batch's wet 1.008x; the geometry from the gathered lanes dry
-/// 1.02x, wet 1.01x.
+/// 1.02x, wet 1.01x. The row grains' radii, v and w from plain loads where the 8 rows lie within
+/// 8 grains (NearbyRows, as the scan takes their positions): dry 1.038x, wet 1.020x (paired
+/// medians of 11 alternated 2,000-step runs), the same bits.
 template <class Law, class Batch, class Prefetch, class Geometry>
-void gatherLanes(Batch& b, double const* radius, double const* v, double const* w, contact::PairState const* states,
+void gatherLanes(Batch& b, Index grains, double const* radius, double const* v, double const* w, contact::PairState const* states,
                  typename Law::PairConstants const* constants, Prefetch const& prefetch, Geometry const& geometry) {
     constexpr bool contacts = std::is_same_v<Batch, contact::PairBatch>;
     static_assert(stateWords::perState == 4);  // the spring's words at 4 k (k4 below)
@@ -263,22 +290,29 @@ void gatherLanes(Batch& b, double const* radius, double const* v, double const* 
         __m256i const i = _mm256_maskz_loadu_epi32(valid, b.row + m), j = _mm256_maskz_loadu_epi32(valid, b.partner + m);
         __m256i const k = _mm256_maskz_loadu_epi32(valid, b.slot + m);
         __m256i const i3 = three(i), j3 = three(j);
-        __m512d const ri = _mm512_mask_i32gather_pd(quarter, valid, i, radius, 8);
+        // The row grains' numbers: the 8 pairs' rows are a few grains in a row (sorted by row),
+        // picked from plain loads where they lie within 8 grains (NearbyRows), else gathered.
+        std::int32_t const r0 = b.row[m];
+        bool const nearby = b.row[m + 7 - __builtin_clz(valid) + 24] - r0 < 8 && r0 + 8 <= grains;
+        std::optional<NearbyRows> rows;
+        if (nearby) rows.emplace(r0, i, valid);
+        auto const rowTriple = [&](double const* a, __m512d out[3]) {
+            if (nearby) rows->triple(a, zero, out);
+            else for (int d = 0; d < 3; ++d) out[d] = _mm512_mask_i32gather_pd(zero, valid, i3, a + d, 8);
+        };
+        __m512d const ri = nearby ? rows->scalar(radius, quarter) : _mm512_mask_i32gather_pd(quarter, valid, i, radius, 8);
         __m512d const rj = _mm512_mask_i32gather_pd(quarter, valid, j, radius, 8);
         _mm512_storeu_pd(b.radiusI + m, ri);
         _mm512_storeu_pd(b.radiusJ + m, rj);
-        __m512d dv[3];
-        for (int d = 0; d < 3; ++d) {
-            __m512d const vi = _mm512_mask_i32gather_pd(zero, valid, i3, v + d, 8);
-            __m512d const vj = _mm512_mask_i32gather_pd(zero, valid, j3, v + d, 8);
-            dv[d] = _mm512_sub_pd(vi, vj);
-        }
+        __m512d dv[3], vi[3];
+        rowTriple(v, vi);
+        for (int d = 0; d < 3; ++d) dv[d] = _mm512_sub_pd(vi[d], _mm512_mask_i32gather_pd(zero, valid, j3, v + d, 8));
         [[maybe_unused]] __m256i const k4 = _mm256_slli_epi32(k, 2);
         if constexpr (contacts) {
             __m512d wi[3], wj[3];
             double* const spring[3] = {b.sx, b.sy, b.sz};
+            rowTriple(w, wi);
             for (int d = 0; d < 3; ++d) {
-                wi[d] = _mm512_mask_i32gather_pd(zero, valid, i3, w + d, 8);
                 wj[d] = _mm512_mask_i32gather_pd(zero, valid, j3, w + d, 8);
                 _mm512_storeu_pd(spring[d] + m, _mm512_mask_i32gather_pd(zero, valid, k4, words + d, 8));
             }
@@ -437,7 +471,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
 #ifdef DEM_PAIR_SCAN_AVX512
         if (!Law::hasCohesion || constants != nullptr) {
             b.pad();  // the candidates of the lanes past the end, which the geometry reads
-            gatherLanes<Law>(b, radius, v, spin, pairStates, constants, prefetchPartner, geometry);
+            gatherLanes<Law>(b, p.size(), radius, v, spin, pairStates, constants, prefetchPartner, geometry);
         } else
 #endif
         {
@@ -510,7 +544,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             int const n = c.size;
 #ifdef DEM_PAIR_SCAN_AVX512
             if (constants != nullptr) {
-                gatherLanes<Law>(c, radius, v, nullptr, nullptr, constants, nullptr, nullptr);
+                gatherLanes<Law>(c, p.size(), radius, v, nullptr, nullptr, constants, nullptr, nullptr);
             } else
 #endif
             for (int m = 0; m < n; ++m) {
