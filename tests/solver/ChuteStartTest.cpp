@@ -263,6 +263,28 @@ TEST(ChuteStart, TheListIsRebuiltJustWhenAGrainHasMovedHalfTheSkin) {
     EXPECT_LT(closest, 0.01);  // steps just short of the limit were tested
 }
 
+TEST(ChuteStart, ADryRunFromAWetHistoryKeepsItsSpringsAndNoBridges) {
+    // A wet run's pair history (springs and bridges) seeds a dry run of the same grains: the
+    // springs carry over, the bridges do not (the dry law has none), from the first step on.
+    solver::RunControl control;
+    control.deltaT = dt;
+    control.endStep = 500;
+    control.skin = 0.05e-3;
+    solver::Scene scene = chuteScene(24u);
+    solver::TimeLoop<contact::WetContact> wet(paperLaw<contact::WetContact>(), control, scene);
+    wet.advanceSteps(control.endStep);
+    scene.history = neighbour::activePairs(wet.neighbours(), scene.particles, nullptr);
+    std::size_t const contacts = wet.neighbours().contactCount();
+    ASSERT_GT(wet.neighbours().bridgeCount(), contacts / 2);
+    scene.hasForces = false;
+    solver::TimeLoop<contact::DryContact> dry(paperLaw<contact::DryContact>(), control, scene);
+    EXPECT_EQ(dry.neighbours().bridgeCount(), 0u);
+    EXPECT_EQ(dry.neighbours().contactCount(), contacts);
+    dry.advance();
+    EXPECT_EQ(dry.neighbours().bridgeCount(), 0u);
+    EXPECT_EQ(dry.energySample().bridges, 0u);
+}
+
 TEST(ChuteStart, DryScene) {
     static_assert(!contact::DryContact::hasCohesion, "the dry run's law has no bridges");
     checkChute<contact::DryContact>("dry", false);

@@ -14,6 +14,7 @@
 #include "dem/solver/RunControl.hpp"
 #include "dem/solver/Scene.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -103,7 +104,15 @@ public:
         if (!(control.deltaT > 0.0)) throw std::invalid_argument("TimeLoop: deltaT must be > 0");
         if (!(control.skin > 0.0)) throw std::invalid_argument("TimeLoop: skin must be > 0");
         computeScales();
-        list_.seedHistory(scene_.history);
+        if constexpr (Law::hasCohesion) {
+            list_.seedHistory(scene_.history);
+        } else {
+            // A dry law has no bridges: those of a wet history (a sample settled wet) are dropped,
+            // where they would otherwise stay flagged on pairs that never leave contact.
+            ContactArrays dry = scene_.history;
+            std::fill(dry.bridge.begin(), dry.bridge.end(), std::uint8_t{0});
+            list_.seedHistory(dry);
+        }
         list_.build(p, scene_.box);
         if (!scene_.hasForces) {
             // A fresh start: F_0 from the initial state, the dashpots seeing the initial velocities;
