@@ -75,6 +75,26 @@ solver::Scene chuteScene(unsigned seed) {
     return scene;
 }
 
+/// The run's control: the paper's dt, `steps` steps, Verlet skin `skin` [m].
+solver::RunControl chuteControl(Index steps, double skin) {
+    solver::RunControl control;
+    control.deltaT = dt;
+    control.endStep = steps;
+    control.skin = skin;
+    return control;
+}
+
+/// Every mobile grain set moving at up to 0.1 m/s per component (uniform, seeded): the list is
+/// rebuilt within a short run.
+void shake(solver::Scene& scene, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-0.1, 0.1);
+    auto& p = scene.particles;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (p.fixed[static_cast<std::size_t>(i)] == 0) p.velocity.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    }
+}
+
 struct Outcome {
     std::vector<double> kinetic;   ///< translational KE samples [J]
     std::size_t fewestBridges = 0; ///< over the samples after the first
@@ -85,11 +105,8 @@ struct Outcome {
 
 template <class Law>
 Outcome runChute(solver::Scene& scene, Index steps) {
-    solver::RunControl control;
-    control.deltaT = dt;
-    control.endStep = steps;
+    solver::RunControl control = chuteControl(steps, 0.05e-3);  // skin: physics.md 7.3 item 4
     control.energyEvery = steps / 10;
-    control.skin = 0.05e-3;  // physics.md 7.3 item 4
     Outcome out;
     out.fewestBridges = ~std::size_t{0};
     solver::TimeLoop<Law> loop(paperLaw<Law>(), control, scene);
@@ -183,19 +200,11 @@ void expectSameRun(solver::Scene const& a, solver::Scene const& b, neighbour::Ve
 template <class Law>
 void checkStepsJoined(char const* name, bool wet) {
     for (int threads : {1, 2}) {
-        solver::RunControl control;
-        control.deltaT = dt;
-        control.endStep = 2000;
+        solver::RunControl control = chuteControl(2000, 0.02e-3);
         control.energyEvery = 600;  // observed steps between joined ones
         control.checkEvery = 500;
-        control.skin = 0.02e-3;
         solver::Scene single = chuteScene(wet ? 21u : 22u);
-        // Moving at up to 0.1 m/s: the list is rebuilt (and the grains sorted) within the run.
-        std::mt19937 rng(5);
-        std::uniform_real_distribution<double> u(-0.1, 0.1);
-        for (Index i = 0; i < single.particles.size(); ++i) {
-            if (single.particles.fixed[static_cast<std::size_t>(i)] == 0) single.particles.velocity.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
-        }
+        shake(single, 5);  // the list rebuilt (and the grains sorted) within the run
         solver::Scene joined = single, observed = single;
         auto const make = [&](solver::Scene& s) {
             auto loop = std::make_unique<solver::TimeLoop<Law>>(paperLaw<Law>(), control, s);
@@ -229,17 +238,10 @@ TEST(ChuteStart, TheListIsRebuiltJustWhenAGrainHasMovedHalfTheSkin) {
     // Step by step, against the positions at the last build: a rebuild exactly at the steps
     // where the largest displacement (by brute force) first exceeds skin/2, as the first pass of
     // each step measures it (VelocityVerlet::beginStep, in each block) for the time loop.
-    solver::RunControl control;
-    control.deltaT = dt;
-    control.endStep = 3000;
-    control.skin = 0.01e-3;
+    solver::RunControl const control = chuteControl(3000, 0.01e-3);
     solver::Scene scene = chuteScene(23u);
-    std::mt19937 rng(6);
-    std::uniform_real_distribution<double> u(-0.1, 0.1);
-    auto& p = scene.particles;
-    for (Index i = 0; i < p.size(); ++i) {
-        if (p.fixed[static_cast<std::size_t>(i)] == 0) p.velocity.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
-    }
+    shake(scene, 6);
+    auto const& p = scene.particles;
     solver::TimeLoop<contact::DryContact> loop(paperLaw<contact::DryContact>(), control, scene);
     loop.advance();  // the first step rebuilds in any case
     int rebuilds = 0;
@@ -266,10 +268,7 @@ TEST(ChuteStart, TheListIsRebuiltJustWhenAGrainHasMovedHalfTheSkin) {
 TEST(ChuteStart, ADryRunFromAWetHistoryKeepsItsSpringsAndNoBridges) {
     // A wet run's pair history (springs and bridges) seeds a dry run of the same grains: the
     // springs carry over, the bridges do not (the dry law has none), from the first step on.
-    solver::RunControl control;
-    control.deltaT = dt;
-    control.endStep = 500;
-    control.skin = 0.05e-3;
+    solver::RunControl const control = chuteControl(500, 0.05e-3);
     solver::Scene scene = chuteScene(24u);
     solver::TimeLoop<contact::WetContact> wet(paperLaw<contact::WetContact>(), control, scene);
     wet.advanceSteps(control.endStep);
