@@ -123,7 +123,9 @@ public:
 
     /// Restart: the pair states (springs, bridges) of contacts.vtp, used by the next build. Each
     /// spring is seen from the pair's first grain ids[0], as activePairs writes it.
-    void seedHistory(ContactArrays const& contacts);
+    /// Without `bridges` (a dry law) the bridges are dropped: those of a wet history (a sample
+    /// settled wet) would otherwise stay flagged on pairs that never leave contact.
+    void seedHistory(ContactArrays const& contacts, bool bridges = true);
 
     /// Row i: partners neighbours()[offsets()[i] .. offsets()[i+1]), states() alongside.
     std::vector<std::int32_t> const& offsets() const { return offsets_; }

@@ -104,15 +104,7 @@ public:
         if (!(control.deltaT > 0.0)) throw std::invalid_argument("TimeLoop: deltaT must be > 0");
         if (!(control.skin > 0.0)) throw std::invalid_argument("TimeLoop: skin must be > 0");
         computeScales();
-        if constexpr (Law::hasCohesion) {
-            list_.seedHistory(scene_.history);
-        } else {
-            // A dry law has no bridges: those of a wet history (a sample settled wet) are dropped,
-            // where they would otherwise stay flagged on pairs that never leave contact.
-            ContactArrays dry = scene_.history;
-            std::fill(dry.bridge.begin(), dry.bridge.end(), std::uint8_t{0});
-            list_.seedHistory(dry);
-        }
+        list_.seedHistory(scene_.history, Law::hasCohesion);
         list_.build(p, scene_.box);
         if (!scene_.hasForces) {
             // A fresh start: F_0 from the initial state, the dashpots seeing the initial velocities;
@@ -257,7 +249,7 @@ public:
                 });
                 rebuildNext_ = true;  // a restart from this frame rebuilds here too: bit-identical
             }
-            if (control_.energyEvery > 0 && scene_.step % control_.energyEvery == 0 && (observers.energy || observers.stopWhen)) {
+            if (energyNow) {
                 timed(observePhase, [&] {
                     auto const sample = energySample();
                     if (observers.energy) observers.energy(sample);
@@ -266,7 +258,7 @@ public:
                     }
                 });
             }
-            if (observers.progress && ((scene_.step & 63) == 0 || scene_.step == control_.endStep)) {
+            if (progressNow || (observers.progress && scene_.step == control_.endStep)) {
                 auto const now = std::chrono::steady_clock::now();
                 if (std::chrono::duration<double>(now - lastProgress).count() >= control_.progressSeconds ||
                     scene_.step == control_.endStep) {
