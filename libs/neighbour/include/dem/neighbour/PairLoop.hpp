@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -294,13 +293,12 @@ void gatherLanes(Batch& b, Index grains, double const* radius, double const* v, 
         // picked from plain loads where they lie within 8 grains (NearbyRows), else gathered.
         std::int32_t const r0 = b.row[m];
         bool const nearby = b.row[m + 7 - __builtin_clz(valid) + 24] - r0 < 8 && r0 + 8 <= grains;
-        std::optional<NearbyRows> rows;
-        if (nearby) rows.emplace(r0, i, valid);
+        NearbyRows const rows(r0, i, valid);  // a few register operations; used where nearby
         auto const rowTriple = [&](double const* a, __m512d out[3]) {
-            if (nearby) rows->triple(a, zero, out);
+            if (nearby) rows.triple(a, zero, out);
             else for (int d = 0; d < 3; ++d) out[d] = _mm512_mask_i32gather_pd(zero, valid, i3, a + d, 8);
         };
-        __m512d const ri = nearby ? rows->scalar(radius, quarter) : _mm512_mask_i32gather_pd(quarter, valid, i, radius, 8);
+        __m512d const ri = nearby ? rows.scalar(radius, quarter) : _mm512_mask_i32gather_pd(quarter, valid, i, radius, 8);
         __m512d const rj = _mm512_mask_i32gather_pd(quarter, valid, j, radius, 8);
         _mm512_storeu_pd(b.radiusI + m, ri);
         _mm512_storeu_pd(b.radiusJ + m, rj);
