@@ -154,6 +154,40 @@ TEST(VelocityVerletBlocks, FinishingTheLastStepInTheFirstPassIsBothPasses) {
     }
 }
 
+TEST(VelocityVerletBlocks, EightGrainsAtATimeGiveTheBitsOfOneAtATime) {
+    // beginStep takes 8 grains at a time where it can (AVX-512 builds; elsewhere both sides are
+    // the scalar loop): against the same pass one grain at a time (ranges of one grain, too short
+    // for 8), with and without the last step's end, both damping modes, a periodic and an open
+    // box, fixed grains, grains to wrap, and the displacement measured by the nearest image.
+    Index const n = 101;
+    Box open;
+    for (Box const& box : {periodicBox(), open}) {
+        for (auto mode : dampingModes) {
+            for (bool finish : {false, true}) {
+                integrate::VelocityVerlet vv;
+                vv.dampingVelocity = mode;
+                ParticleArrays const start = randomGrains(n, 41);
+                Eigen::Matrix3Xd reference = start.position;
+                reference.col(5).x() = 0.0099;  // across the periodic edge from its grain
+                reference.col(12).y() = -0.004;
+                Eigen::Vector3d const* const g = finish ? &tiltedGravity : nullptr;
+                ParticleArrays eights = start, ones = start;
+                Eigen::Matrix3Xd v8 = Eigen::Matrix3Xd::Zero(3, n), w8 = v8, v1 = v8, w1 = v8;
+                double const largest8 = vv.beginStep(eights, stepLength, box, v8, w8, 0, n, reference.data(), g);
+                double largest1 = 0.0;
+                for (Index i = 0; i < n; ++i) {
+                    largest1 = std::max(largest1, vv.beginStep(ones, stepLength, box, v1, w1, i, i + 1, reference.data(), g));
+                }
+                expectSame(eights, ones, "eight at a time");
+                EXPECT_EQ(v8, v1);
+                EXPECT_EQ(w8, w1);
+                EXPECT_EQ(largest8, largest1);
+                EXPECT_GT(largest8, 0.0);
+            }
+        }
+    }
+}
+
 }  // namespace
 
 TEST(VelocityVerletBlocks, TheFirstPassMeasuresTheLargestDisplacement) {
