@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -68,6 +69,90 @@ TEST(ThreadedPairLoop, BlocksAgreeWithOnePassToRoundOffAndWithThemselvesBitForBi
             EXPECT_EQ(a.states[k].contact, one.states[k].contact);
             EXPECT_LE((a.states[k].tangentialSpring - one.states[k].tangentialSpring).norm(), 1e-20);
         }
+    }
+}
+
+/// A pass behind the pair loop (computePairForces' trailing pass, which TimeLoop integrates with)
+/// that poisons every grain it gets: NaN position, radius and velocities, so that any later read
+/// of it by the loop would spoil the forces.
+template <class Law>
+void trailingPassGetsFinalGrains(Law const& law, int threads) {
+    ParticleArrays p;
+    Box box;
+    makeScene(p, box);
+    neighbour::VerletList list(law.reach(), 0.05e-3);
+    list.setThreads(threads);
+    list.build(p, box);
+    ASSERT_EQ(list.threadCount(), threads);
+    // Every listed pair bridged: those within reach and apart go to the wet loop's second batch.
+    if constexpr (Law::hasCohesion) {
+        for (auto& s : list.states()) s.bridge = 1;
+    }
+    auto const startStates = list.states();
+    p.clearForces();
+    neighbour::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, 1.2e-7);
+    Result const plain{p.force, p.torque, list.states()};
+
+    list.states() = startStates;
+    ParticleArrays q = p;
+    q.clearForces();
+    Eigen::Matrix3Xd v = q.velocity, w = q.angularVelocity;
+    Index const n = q.size();
+    std::vector<int> handed(static_cast<std::size_t>(n), 0), blockOf(static_cast<std::size_t>(n), -1);
+    Eigen::Matrix3Xd forceAtHandOver = Eigen::Matrix3Xd::Zero(3, n), torqueAtHandOver = Eigen::Matrix3Xd::Zero(3, n);
+    double const nan = std::numeric_limits<double>::quiet_NaN();
+    int calls = 0;
+    auto pass = neighbour::trailingPass([&](int block, Index begin, Index end) {
+        ++calls;
+        for (Index g = begin; g < end; ++g) {
+            ++handed[static_cast<std::size_t>(g)];
+            blockOf[static_cast<std::size_t>(g)] = block;
+            forceAtHandOver.col(g) = q.force.col(g);
+            torqueAtHandOver.col(g) = q.torque.col(g);
+            q.position.col(g).setConstant(nan);
+            q.radius[g] = nan;
+            v.col(g).setConstant(nan);
+            w.col(g).setConstant(nan);
+        }
+    });
+    neighbour::computePairForces(law, list, q, box, v, w, 1.2e-7, nullptr, nullptr, pass);
+    EXPECT_GT(calls, threads);  // handed on in runs as the loop goes, not all at the end
+    for (Index g = 0; g < n; ++g) {
+        ASSERT_EQ(handed[static_cast<std::size_t>(g)], 1) << "grain " << g;
+        Index begin = 0, end = n;  // the grain's block: its thread's rows
+        if (threads > 1) {
+            auto const& b = list.partition()[static_cast<std::size_t>(blockOf[static_cast<std::size_t>(g)])];
+            begin = b.rowBegin;
+            end = b.rowEnd;
+        }
+        EXPECT_TRUE(g >= begin && g < end) << "grain " << g << " from another thread's block";
+    }
+    // The same bits as without the pass: no grain was read, or given a force, after it was handed on.
+    EXPECT_EQ(forceAtHandOver, plain.force);
+    EXPECT_EQ(torqueAtHandOver, plain.torque);
+    EXPECT_EQ(q.force, plain.force);
+    EXPECT_EQ(q.torque, plain.torque);
+    ASSERT_EQ(list.states().size(), plain.states.size());
+    std::size_t apart = 0;
+    for (std::size_t k = 0; k < plain.states.size(); ++k) {
+        EXPECT_EQ(list.states()[k].bridge, plain.states[k].bridge);
+        EXPECT_EQ(list.states()[k].contact, plain.states[k].contact);
+        EXPECT_EQ(list.states()[k].tangentialSpring, plain.states[k].tangentialSpring);
+        apart += plain.states[k].bridge != 0 && plain.states[k].contact == 0 ? 1 : 0;
+    }
+    if constexpr (Law::hasCohesion) {
+        EXPECT_GT(apart, 100u);  // the bridged pairs apart took part
+    }
+}
+
+TEST(ThreadedPairLoop, ATrailingPassGetsEachGrainOnceItsForcesAreFinal) {
+    contact::DryContact dry{};
+    dry.normal = {1e6, 0.5};
+    dry.tangential = {8e5, 0.5, 0.4};
+    for (int threads : {1, 2, 3}) {
+        SCOPED_TRACE(threads);
+        trailingPassGetsFinalGrains(dry, threads);
+        trailingPassGetsFinalGrains(paperLaw(), threads);
     }
 }
 

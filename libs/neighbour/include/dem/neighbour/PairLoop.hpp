@@ -36,6 +36,25 @@ struct PairForceRecord {
     std::vector<Eigen::Vector3d> tangentialForce; ///< f_t per list entry [N]
 };
 
+/// No pass behind the pair loop (computePairForces' default).
+struct NoTrailing {
+    static constexpr bool active = false;
+    void operator()(int, Index, Index) const {}
+};
+
+/// A pass behind the pair loop: f(block, begin, end) on the grains [begin, end) of a thread's
+/// block once their forces are final (computePairForces).
+template <class F>
+struct Trailing {
+    static constexpr bool active = true;
+    F f;
+    void operator()(int block, Index begin, Index end) { f(block, begin, end); }
+};
+template <class F>
+Trailing<F> trailingPass(F f) {
+    return {std::move(f)};
+}
+
 namespace detail {
 
 /// Whether the wet laws take the batched loop: with 8 lanes (AVX-512) it is faster than a pair at
@@ -50,6 +69,12 @@ using NearestImage = Box::Displacement;
 /// One call's share of the pair loop: rows [rowBegin, rowEnd). Forces on partners j < directEnd
 /// go straight to p.force and p.torque; those on j >= directEnd (rows of a later thread) go to
 /// the spill arrays, indexed from directEnd, which the caller adds in afterwards in a fixed order.
+/// With a trailing pass (computePairForces), the grains [handOn.begin, rowEnd) are handed to it
+/// as their forces become final.
+struct HandOn {
+    Index begin = 0;  ///< the first grain the loop hands on (the rest: the caller, after the spills)
+    int block = 0;    ///< the share's number, for the pass
+};
 struct Rows {
     VerletList& list;
     ParticleArrays& p;
@@ -61,6 +86,27 @@ struct Rows {
     Index rowBegin, rowEnd, directEnd;
     double* spillForce;
     double* spillTorque;
+    HandOn handOn{};
+};
+
+/// Hands a share's grains [handOn.begin, rowEnd) to a trailing pass, in order, as they become final.
+template <class Trailing>
+struct TrailingGrains {
+    Trailing& pass;
+    int block;
+    Index done, end;
+    TrailingGrains(Trailing& t, Rows const& r) : pass(t), block(r.handOn.block), done(r.handOn.begin), end(r.rowEnd) {}
+    /// Every grain below `limit` is final: its forces are summed and nothing reads it again.
+    /// Handed on in whole runs of 8 grains (the integration's lane width) but at the end.
+    void upTo(Index limit) {
+        if constexpr (Trailing::active) {
+            limit = limit >= end ? end : done + (limit - done) / 8 * 8;
+            if (limit > done) {
+                pass(block, done, limit);
+                done = limit;
+            }
+        }
+    }
 };
 
 /// r_ij = r_i - r_j of a listed pair (nearest image) and |r_ij|^2.
@@ -148,11 +194,12 @@ struct NearbyRows {
 /// a grain's sums take its contacts' and its bridges' forces. With the scalar scan cut at the same
 /// places, 50,000 wet steps (two threads) and 25,000 dry ones give identical time folders. On the
 /// full-size flows, one thread: wet 1.17x, dry 0.95x-1.07x (paired medians of 11 alternated
-/// 1,000-step runs, noisy host).
-template <class Law, class Evaluate, class EvaluateApart>
+/// 1,000-step runs, noisy host). After each batch's evaluation, afterBatch(row, contacts, apart)
+/// gets the first row not yet scanned in full and the two batches' sizes.
+template <class Law, class Evaluate, class EvaluateApart, class AfterBatch>
 void scanLanes(VerletList& list, double const* x, double const* radius, Index grains, NearestImage const& periods,
                double reach, Index rowBegin, Index rowEnd, contact::PairBatch& b, contact::BridgeBatch& bridges, int& contacts,
-               int& apart, Evaluate&& evaluate, EvaluateApart&& evaluateApart) {
+               int& apart, Evaluate&& evaluate, EvaluateApart&& evaluateApart, AfterBatch&& afterBatch) {
     using stateWords::bridgeBits, stateWords::contactBits, stateWords::flagWord;
     constexpr int wordsPerState = stateWords::perState;
     constexpr int capacity = contact::PairCandidates::capacity;
@@ -252,6 +299,7 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
                 t.size = size;
                 evaluateBatch();
                 size = 0;
+                afterBatch(r0, contacts, apart);
             }
         };
         append(b, contacts, inContact, evaluate);
@@ -358,10 +406,12 @@ void gatherLanes(Batch& b, Index grains, double const* radius, double const* v, 
 /// end as one plain pass does, needed a branch at every row change, at random (dry 1.13x, wet
 /// 1.15x without it, paired medians of 11 alternated 1,000-step runs). A grain's sums thus come in
 /// another order than in one plain pass (the same to round-off), still fixed by the list and its
-/// states.
-template <class Law>
-PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
-    auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
+/// states. With a trailing pass, the grains below the first row of either batch's pending pairs
+/// and below the scan are final after each batch's evaluation: they go to the pass then.
+template <class Law, class Trailing = NoTrailing>
+PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::PairConstants const* constants, Trailing&& trailing = {}) {
+    auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque, _] = r;
+    TrailingGrains<std::remove_reference_t<Trailing>> trail(trailing, r);
     [[maybe_unused]] constexpr int capacity = contact::PairCandidates::capacity;
     PairLoopStatistics stats;
     [[maybe_unused]] auto const* const offsets = list.offsets().data();
@@ -583,8 +633,21 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     // would wait for the last pair's size to come back from its store).
     int contacts = 0;
     [[maybe_unused]] int apart = 0;
+    // Rows below scanRow are scanned in full; the batches' pending pairs hold rows from their
+    // first on (and partners beyond): the grains below all of these are final.
+    auto const afterBatch = [&](Index scanRow, int contactsLeft, [[maybe_unused]] int apartLeft) {
+        if constexpr (std::remove_reference_t<Trailing>::active) {
+            Index limit = scanRow;
+            if (contactsLeft > 0) limit = std::min<Index>(limit, b.row[0]);
+            if constexpr (Law::hasCohesion) {
+                if (apartLeft > 0) limit = std::min<Index>(limit, bridges.row[0]);
+            }
+            trail.upTo(limit);
+        }
+    };
 #ifdef DEM_PAIR_SCAN_AVX512
-    scanLanes<Law>(list, x, radius, p.size(), periods, reach, rowBegin, rowEnd, b, bridges, contacts, apart, evaluate, evaluateApart);
+    scanLanes<Law>(list, x, radius, p.size(), periods, reach, rowBegin, rowEnd, b, bridges, contacts, apart, evaluate, evaluateApart,
+                   afterBatch);
 #else
     for (Index i = rowBegin; i < rowEnd; ++i) {
         auto const begin = offsets[i], end = offsets[i + 1];
@@ -628,12 +691,14 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
                 b.size = contacts;
                 evaluate();
                 contacts = 0;
+                afterBatch(i, contacts, apart);
             }
             if constexpr (Law::hasCohesion) {
                 if (apart == capacity) {
                     bridges.size = apart;
                     evaluateApart();
                     apart = 0;
+                    afterBatch(i, contacts, apart);
                 }
             }
         }
@@ -645,6 +710,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         bridges.size = apart;
         if (bridges.size > 0) evaluateApart();
     }
+    trail.upTo(rowEnd);
     return stats;
 }
 
@@ -654,9 +720,10 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
 /// time (15 runs); with 8 (AVX-512) it is faster, 1.03x-1.04x when a bridged pair apart did the
 /// contact part's work masked away (11 and 21 runs), and 1.13x more with those pairs in a batch
 /// of their own (15 and 21 runs).
-template <class Law>
-PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
-    auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque] = r;
+template <class Law, class Trailing = NoTrailing>
+PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::PairConstants const* constants, Trailing&& trailing = {}) {
+    auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque, _] = r;
+    TrailingGrains<std::remove_reference_t<Trailing>> trail(trailing, r);
     PairLoopStatistics stats;
     auto const* const offsets = list.offsets().data();
     auto const* const partners = list.neighbours().data();
@@ -716,16 +783,19 @@ PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::
         torque[3 * i] += torqueI.x();
         torque[3 * i + 1] += torqueI.y();
         torque[3 * i + 2] += torqueI.z();
+        // Rows up to i are done, and with them every pair of the grains up to i.
+        if (i + 1 - trail.done >= 64) trail.upTo(i + 1);
     }
+    trail.upTo(rowEnd);
     return stats;
 }
 
 /// The rows of a law: batched for a dry law (every pair it evaluates is a contact) and, with 8
 /// lanes, for a wet one; a wet law one pair at a time with fewer lanes.
-template <class Law>
-PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::PairConstants const* constants) {
-    if constexpr (Law::hasCohesion && !batchedWet) return pairRowsOnePass(law, rows, constants);
-    else return pairRowsBatched(law, rows, constants);
+template <class Law, class Trailing>
+PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::PairConstants const* constants, Trailing& trailing) {
+    if constexpr (Law::hasCohesion && !batchedWet) return pairRowsOnePass(law, rows, constants, trailing);
+    else return pairRowsBatched(law, rows, constants, trailing);
 }
 
 }  // namespace detail
@@ -742,11 +812,18 @@ PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::Pair
 /// loop each thread adds the earlier threads' spills onto its own grains, in thread order. The
 /// result depends only on the thread count, never on timing; on one thread there is no spill and
 /// the sums are those of a single pass.
-template <class Law>
+///
+/// `trailing` (active: a pass over the grains, TimeLoop's integration) gets each grain once its
+/// forces are final and nothing in the loop reads it again, as trailing(block, begin, end) for
+/// runs of grains in order: a grain is final once the scan has passed its row and no pair
+/// waiting in a batch holds it, so the pass finds it still in the cache. With threads, block t
+/// hands on its grains beyond every earlier block's partners (its spill) during its loop, and
+/// the rest after the spills are added in.
+template <class Law, class Trailing = NoTrailing>
 PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleArrays& p, Box const& box,
                                      Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity,
                                      double dt, PairForceRecord* record = nullptr,
-                                     typename Law::PairConstants const* constants = nullptr) {
+                                     typename Law::PairConstants const* constants = nullptr, Trailing&& trailing = {}) {
     if (record != nullptr) {
         record->normalForce.assign(list.pairCount(), 0.0);
         record->tangentialForce.assign(list.pairCount(), Eigen::Vector3d::Zero());
@@ -755,18 +832,36 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
     Index const n = p.size();
     int const threads = list.threadCount();
     if (threads <= 1 || static_cast<Index>(list.offsets().size()) != n + 1) {
-        return detail::pairRows(law, detail::Rows{list, p, image, velocity, angularVelocity, dt, record, 0, n, n, nullptr, nullptr},
-                                constants);
+        return detail::pairRows(
+            law, detail::Rows{list, p, image, velocity, angularVelocity, dt, record, 0, n, n, nullptr, nullptr}, constants,
+            trailing);
     }
     auto& blocks = list.partition();
+    // Block t's first grain that no earlier block reads or spills onto.
+    auto const trailBegin = [&](int t) {
+        auto const& b = blocks[static_cast<std::size_t>(t)];
+        Index first = b.rowBegin;
+        for (int u = 0; u < t; ++u) {
+            auto const& earlier = blocks[static_cast<std::size_t>(u)];
+            first = std::max(first, earlier.rowEnd + static_cast<Index>(earlier.spillForce.size() / 3));
+        }
+        return std::min(first, b.rowEnd);
+    };
     auto const evaluate = [&](int t) {
         auto& b = blocks[static_cast<std::size_t>(t)];
         std::fill(b.spillForce.begin(), b.spillForce.end(), 0.0);
         std::fill(b.spillTorque.begin(), b.spillTorque.end(), 0.0);
         b.statistics = detail::pairRows(law,
                                         detail::Rows{list, p, image, velocity, angularVelocity, dt, record, b.rowBegin, b.rowEnd,
-                                                     b.rowEnd, b.spillForce.data(), b.spillTorque.data()},
-                                        constants);
+                                                     b.rowEnd, b.spillForce.data(), b.spillTorque.data(), {trailBegin(t), t}},
+                                        constants, trailing);
+    };
+    // After the spills: the grains the earlier blocks read or spilled onto.
+    auto const trailRest = [&](int t) {
+        if constexpr (std::remove_reference_t<Trailing>::active) {
+            Index const begin = blocks[static_cast<std::size_t>(t)].rowBegin, end = trailBegin(t);
+            if (end > begin) trailing(t, begin, end);
+        }
     };
     // The spills of the earlier blocks that fall on block `owner`'s grains, in block order: each
     // grain gets its own rows' forces first, then the earlier blocks' in order, whoever adds them.
@@ -793,11 +888,17 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
         int const team = omp_get_num_threads();
         for (int t = omp_get_thread_num(); t < threads; t += team) evaluate(t);
 #pragma omp barrier
-        for (int t = omp_get_thread_num(); t < threads; t += team) addSpills(t);
+        for (int t = omp_get_thread_num(); t < threads; t += team) {
+            addSpills(t);
+            trailRest(t);
+        }
     }
 #else
     for (int t = 0; t < threads; ++t) evaluate(t);
-    for (int t = 0; t < threads; ++t) addSpills(t);
+    for (int t = 0; t < threads; ++t) {
+        addSpills(t);
+        trailRest(t);
+    }
 #endif
     PairLoopStatistics stats;
     for (int t = 0; t < threads; ++t) stats.merge(blocks[static_cast<std::size_t>(t)].statistics);

@@ -4,8 +4,9 @@
 /// Verlet::run):
 ///   firstHalf -> wrap -> rebuildIfNeeded -> computeForces -> secondHalf -> observe
 /// (firstHalf, wrap, the dashpot velocities and the cleared accumulators are one pass over the
-/// grains, VelocityVerlet::beginStep; gravity and secondHalf another, endStep, which joins the
-/// next step's beginStep where nothing looks at the grains in between: run, advanceSteps).
+/// grains, VelocityVerlet::beginStep; gravity and secondHalf another, endStep. Where nothing looks
+/// at the grains in between (run, advanceSteps), a step's end and the next step's beginStep are
+/// done grain by grain behind the pair loop, as each grain's forces become final.)
 /// The loop knows no file format: frames, energy samples and progress go to callbacks.
 
 #include "dem/core/SampleMeans.hpp"
@@ -168,8 +169,49 @@ public:
     }
 
 private:
-    /// One step; `finish` false leaves its end (endStep) to the next step's first pass.
+    /// One step. Unless `finish` (or the state checks, or moving walls) asks for the step's end
+    /// at once, each grain's end of this step and first pass of the next (beginStep with the
+    /// last step's gravity: the same bits) are done behind the pair loop as soon as its forces
+    /// are final (computePairForces' trailing pass), while the grain is still in the cache,
+    /// instead of in passes of their own over every grain.
     void advanceOne(neighbour::PairForceRecord* record, bool finish) {
+        auto& p = scene_.particles;
+        double const dt = control_.deltaT;
+        // The step's end joins the next step's first pass behind the pair loop unless something
+        // may look at the grains first: the caller, the state checks, or moving walls.
+        bool const checkDue = control_.checkEvery > 0 && (scene_.step + 1) % control_.checkEvery == 0;
+        bool const trail = !finish && !checkDue && !Walls::active && record == nullptr;
+        if (begun_) {
+            begun_ = false;  // the last step's pair loop began this one
+        } else {
+            beginStep();
+        }
+        timed(neighbourPhase, [&] { rebuildIfNeeded(); });
+        timed(forcesPhase, [&] { computeForces(record, trail); });
+        if (trail) {
+            begun_ = true;
+        } else {
+            timed(integratePhase, [&] {
+                forEachBlock([&](Index, Index begin, Index end) {
+                    integrator_.endStep(p, dt, scene_.gravity.acceleration, begin, end);  // gravity, then secondHalf
+                });
+                if constexpr (Walls::active) walls_.move(dt);
+            });
+        }
+        ++scene_.step;
+        timed(checksPhase, [&] {
+            // A failing overlap check throws with the grains partly in the next step (trailing):
+            // nothing is written after a NumericalFailure.
+            checkOverlap();
+            if (checkDue) {
+                checkState();
+                checkEnergy();
+            }
+        });
+    }
+
+    /// A step's first pass over every grain (where the last step did not do it behind its pair loop).
+    void beginStep() {
         auto& p = scene_.particles;
         double const dt = control_.deltaT;
         timed(integratePhase, [&] {
@@ -182,35 +224,10 @@ private:
             auto const& reference = list_.referencePositions();
             double const* const r = reference.cols() == p.size() ? reference.data() : nullptr;
             blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), 0.0);
-            Eigen::Vector3d const* const finishGravity = endPending_ ? &scene_.gravity.acceleration : nullptr;
             forEachBlock([&](Index block, Index begin, Index end) {
                 blockDisplacement_[static_cast<std::size_t>(block)] = integrator_.beginStep(
-                    p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin, end, r, finishGravity);
+                    p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin, end, r, nullptr);
             });
-            endPending_ = false;
-        });
-        timed(neighbourPhase, [&] { rebuildIfNeeded(); });
-        timed(forcesPhase, [&] { computeForces(record); });
-        // The step's end waits for the next step's first pass unless something may look at the
-        // grains first: the caller, the state checks, a failing overlap check, or moving walls.
-        bool const checkDue = control_.checkEvery > 0 && (scene_.step + 1) % control_.checkEvery == 0;
-        if (finish || checkDue || Walls::active || stats_.largestOverlapRatio > control_.maxOverlapRatio) {
-            timed(integratePhase, [&] {
-                forEachBlock([&](Index, Index begin, Index end) {
-                    integrator_.endStep(p, dt, scene_.gravity.acceleration, begin, end);  // gravity, then secondHalf
-                });
-                if constexpr (Walls::active) walls_.move(dt);
-            });
-        } else {
-            endPending_ = true;
-        }
-        ++scene_.step;
-        timed(checksPhase, [&] {
-            checkOverlap();
-            if (checkDue) {
-                checkState();
-                checkEnergy();
-            }
         });
     }
 
@@ -365,12 +382,29 @@ private:
                                                                                       : scene_.particles.angularVelocity;
     }
 
-    void computeForces(neighbour::PairForceRecord* record) {
+    /// The pair forces; with `trail`, each grain's end of the step and the next step's first pass
+    /// behind the pair loop (the rebuild check's displacements with them, per block).
+    void computeForces(neighbour::PairForceRecord* record, bool trail = false) {
         auto& p = scene_.particles;
         // The accumulators were cleared and the dashpot velocities set by beginStep.
         refreshPairConstants();
-        stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dashpotVelocity(), dashpotAngularVelocity(),
-                                              control_.deltaT, record, pairConstantsData());
+        if (trail) {
+            blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), 0.0);
+            auto const& reference = list_.referencePositions();
+            double const* const r = reference.cols() == p.size() ? reference.data() : nullptr;
+            double const dt = control_.deltaT;
+            Eigen::Vector3d const* const gravity = &scene_.gravity.acceleration;
+            auto next = neighbour::trailingPass([&, r, dt, gravity](int block, Index begin, Index end) {
+                double& largest = blockDisplacement_[static_cast<std::size_t>(block)];
+                largest = std::max(largest, integrator_.beginStep(p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin,
+                                                                  end, r, gravity));
+            });
+            stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dashpotVelocity(), dashpotAngularVelocity(),
+                                                  control_.deltaT, record, pairConstantsData(), next);
+        } else {
+            stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dashpotVelocity(), dashpotAngularVelocity(),
+                                                  control_.deltaT, record, pairConstantsData());
+        }
         if constexpr (Walls::active) walls_.apply(p, dashpotVelocity(), control_.deltaT);
         if (record != nullptr) contactForce_ = p.force;  // what particles.vtp stores as `force`; gravity comes in endStep
     }
@@ -504,7 +538,7 @@ private:
     PhaseTimes times_;
     bool rebuildNext_ = true;
     bool spatialSort_ = false;
-    bool endPending_ = false;  ///< the last step's end (endStep) is left to the next step's first pass
+    bool begun_ = false;  ///< the last step's pair loop ended it and began this one (trailing pass)
     Index mobile_ = 0;
     long long energyChecks_ = 0;
     Index lastEnergyStep_ = 0;
