@@ -98,15 +98,16 @@ void trailingPassGetsFinalGrains(Law const& law, int threads) {
     q.clearForces();
     Eigen::Matrix3Xd v = q.velocity, w = q.angularVelocity;
     Index const n = q.size();
-    std::vector<int> handed(static_cast<std::size_t>(n), 0), blockOf(static_cast<std::size_t>(n), -1);
+    std::vector<int> handed(static_cast<std::size_t>(n), 0), slotOf(static_cast<std::size_t>(n), -1);
     Eigen::Matrix3Xd forceAtHandOver = Eigen::Matrix3Xd::Zero(3, n), torqueAtHandOver = Eigen::Matrix3Xd::Zero(3, n);
     double const nan = std::numeric_limits<double>::quiet_NaN();
     int calls = 0;
-    auto pass = neighbour::trailingPass([&](int block, Index begin, Index end) {
+    auto pass = neighbour::trailingPass([&](int slot, Index begin, Index end) {
+#pragma omp atomic
         ++calls;
         for (Index g = begin; g < end; ++g) {
             ++handed[static_cast<std::size_t>(g)];
-            blockOf[static_cast<std::size_t>(g)] = block;
+            slotOf[static_cast<std::size_t>(g)] = slot;
             forceAtHandOver.col(g) = q.force.col(g);
             torqueAtHandOver.col(g) = q.torque.col(g);
             q.position.col(g).setConstant(nan);
@@ -119,13 +120,7 @@ void trailingPassGetsFinalGrains(Law const& law, int threads) {
     EXPECT_GT(calls, threads);  // handed on in runs as the loop goes, not all at the end
     for (Index g = 0; g < n; ++g) {
         ASSERT_EQ(handed[static_cast<std::size_t>(g)], 1) << "grain " << g;
-        Index begin = 0, end = n;  // the grain's block: its thread's rows
-        if (threads > 1) {
-            auto const& b = list.partition()[static_cast<std::size_t>(blockOf[static_cast<std::size_t>(g)])];
-            begin = b.rowBegin;
-            end = b.rowEnd;
-        }
-        EXPECT_TRUE(g >= begin && g < end) << "grain " << g << " from another thread's block";
+        EXPECT_TRUE(slotOf[static_cast<std::size_t>(g)] >= 0 && slotOf[static_cast<std::size_t>(g)] < threads) << "grain " << g;
     }
     // The same bits as without the pass: no grain was read, or given a force, after it was handed on.
     EXPECT_EQ(forceAtHandOver, plain.force);

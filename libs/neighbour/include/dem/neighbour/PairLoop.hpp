@@ -42,13 +42,14 @@ struct NoTrailing {
     void operator()(int, Index, Index) const {}
 };
 
-/// A pass behind the pair loop: f(block, begin, end) on the grains [begin, end) of a thread's
-/// block once their forces are final (computePairForces).
+/// A pass behind the pair loop: f(slot, begin, end) on the grains [begin, end) once their forces
+/// are final (computePairForces). `slot` (0 to the thread count - 1) is never the same in two
+/// calls at once: for the pass's own per-thread state.
 template <class F>
 struct Trailing {
     static constexpr bool active = true;
     F f;
-    void operator()(int block, Index begin, Index end) { f(block, begin, end); }
+    void operator()(int slot, Index begin, Index end) { f(slot, begin, end); }
 };
 template <class F>
 Trailing<F> trailingPass(F f) {
@@ -814,11 +815,12 @@ PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::Pair
 /// the sums are those of a single pass.
 ///
 /// `trailing` (active: a pass over the grains, TimeLoop's integration) gets each grain once its
-/// forces are final and nothing in the loop reads it again, as trailing(block, begin, end) for
+/// forces are final and nothing in the loop reads it again, as trailing(slot, begin, end) for
 /// runs of grains in order: a grain is final once the scan has passed its row and no pair
 /// waiting in a batch holds it, so the pass finds it still in the cache. With threads, block t
-/// hands on its grains beyond every earlier block's partners (its spill) during its loop, and
-/// the rest after the spills are added in.
+/// hands on its grains beyond every earlier block's partners (its spill) during its loop (slot
+/// t), and the rest once the loop is done, with their spills, cut evenly over the threads (slot:
+/// the thread's number).
 template <class Law, class Trailing = NoTrailing>
 PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleArrays& p, Box const& box,
                                      Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity,
@@ -856,49 +858,53 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
                                                      b.rowEnd, b.spillForce.data(), b.spillTorque.data(), {trailBegin(t), t}},
                                         constants, trailing);
     };
-    // After the spills: the grains the earlier blocks read or spilled onto.
-    auto const trailRest = [&](int t) {
-        if constexpr (std::remove_reference_t<Trailing>::active) {
-            Index const begin = blocks[static_cast<std::size_t>(t)].rowBegin, end = trailBegin(t);
-            if (end > begin) trailing(t, begin, end);
-        }
-    };
-    // The spills of the earlier blocks that fall on block `owner`'s grains, in block order: each
-    // grain gets its own rows' forces first, then the earlier blocks' in order, whoever adds them.
-    auto const addSpills = [&](int owner) {
-        auto const& own = blocks[static_cast<std::size_t>(owner)];
+    // The spills of the earlier blocks that fall on block `owner`'s grains [from, to), in block
+    // order: each grain gets its own rows' forces first, then the earlier blocks' in order,
+    // whoever adds them.
+    auto const addSpills = [&](int owner, Index from, Index to) {
         double* const force = p.force.data();
         double* const torque = p.torque.data();
         for (int t = 0; t < owner; ++t) {
             auto const& b = blocks[static_cast<std::size_t>(t)];
             auto const spillEnd = b.rowEnd + static_cast<Index>(b.spillForce.size() / 3);
-            Index const lo = std::max(own.rowBegin, b.rowEnd), hi = std::min(own.rowEnd, spillEnd);
+            Index const lo = std::max(from, b.rowEnd), hi = std::min(to, spillEnd);
             for (auto k = static_cast<std::size_t>(3 * (lo - b.rowEnd)); k < static_cast<std::size_t>(3 * (hi - b.rowEnd)); ++k) {
                 force[3 * static_cast<std::size_t>(b.rowEnd) + k] += b.spillForce[k];
                 torque[3 * static_cast<std::size_t>(b.rowEnd) + k] += b.spillTorque[k];
             }
         }
     };
+    // After the loop: the grains that earlier blocks read or spilled onto, [rowBegin, trailBegin)
+    // of each block (every spill falls there), cut evenly over the team: their spills, then the
+    // trailing pass (as `member`, which no other thread is then). One thread alone had them all
+    // to do while the others waited: a fifth of a block on the full-size flow.
+    auto const finishHeld = [&](int member, int team) {
+        Index total = 0;
+        for (int t = 0; t < threads; ++t) total += trailBegin(t) - blocks[static_cast<std::size_t>(t)].rowBegin;
+        Index const from = total * member / team, to = total * (member + 1) / team;
+        Index seen = 0;
+        for (int t = 0; t < threads && seen < to; ++t) {
+            Index const begin = blocks[static_cast<std::size_t>(t)].rowBegin, held = trailBegin(t) - begin;
+            Index const a = begin + std::max(from, seen) - seen, b = begin + std::min(to, seen + held) - seen;
+            if (a < b) {
+                addSpills(t, a, b);
+                if constexpr (std::remove_reference_t<Trailing>::active) trailing(member, a, b);
+            }
+            seen += held;
+        }
+    };
 #ifdef _OPENMP
-    // One block per thread; a team smaller than asked takes the blocks in turn. Each thread adds
-    // the spills onto its own block, so the grains' forces stay in the cache of the thread that
-    // integrates them (TimeLoop: the same blocks).
+    // One block per thread; a team smaller than asked takes the blocks in turn.
 #pragma omp parallel num_threads(threads)
     {
         int const team = omp_get_num_threads();
         for (int t = omp_get_thread_num(); t < threads; t += team) evaluate(t);
 #pragma omp barrier
-        for (int t = omp_get_thread_num(); t < threads; t += team) {
-            addSpills(t);
-            trailRest(t);
-        }
+        finishHeld(omp_get_thread_num(), team);
     }
 #else
     for (int t = 0; t < threads; ++t) evaluate(t);
-    for (int t = 0; t < threads; ++t) {
-        addSpills(t);
-        trailRest(t);
-    }
+    finishHeld(0, 1);
 #endif
     PairLoopStatistics stats;
     for (int t = 0; t < threads; ++t) stats.merge(blocks[static_cast<std::size_t>(t)].statistics);

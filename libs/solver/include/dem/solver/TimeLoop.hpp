@@ -223,9 +223,9 @@ private:
             // The list's rebuild check rides along: each block's largest displacement since the build.
             auto const& reference = list_.referencePositions();
             double const* const r = reference.cols() == p.size() ? reference.data() : nullptr;
-            blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), 0.0);
+            blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), {});
             forEachBlock([&](Index block, Index begin, Index end) {
-                blockDisplacement_[static_cast<std::size_t>(block)] = integrator_.beginStep(
+                blockDisplacement_[static_cast<std::size_t>(block)].squared = integrator_.beginStep(
                     p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin, end, r, nullptr);
             });
         });
@@ -349,7 +349,7 @@ private:
         auto& p = scene_.particles;
         // The largest squared displacement of the step's first pass (0 before any: a first build).
         double largest = 0.0;
-        for (double const d : blockDisplacement_) largest = std::max(largest, d);
+        for (auto const& d : blockDisplacement_) largest = std::max(largest, d.squared);
         if (rebuildNext_ || list_.needsRebuildAfter(largest, p.size())) {
             // Grains sorted in space at every rebuild (a function of positions and ids only, so a
             // restart, which rebuilds at the same steps, sorts the same way); the dashpot
@@ -389,13 +389,13 @@ private:
         // The accumulators were cleared and the dashpot velocities set by beginStep.
         refreshPairConstants();
         if (trail) {
-            blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), 0.0);
+            blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), {});
             auto const& reference = list_.referencePositions();
             double const* const r = reference.cols() == p.size() ? reference.data() : nullptr;
             double const dt = control_.deltaT;
             Eigen::Vector3d const* const gravity = &scene_.gravity.acceleration;
-            auto next = neighbour::trailingPass([&, r, dt, gravity](int block, Index begin, Index end) {
-                double& largest = blockDisplacement_[static_cast<std::size_t>(block)];
+            auto next = neighbour::trailingPass([&, r, dt, gravity](int slot, Index begin, Index end) {
+                double& largest = blockDisplacement_[static_cast<std::size_t>(slot)].squared;
                 largest = std::max(largest, integrator_.beginStep(p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin,
                                                                   end, r, gravity));
             });
@@ -530,7 +530,13 @@ private:
     Eigen::Matrix3Xd dampingVelocity_;
     Eigen::Matrix3Xd dampingAngularVelocity_;
     Eigen::Matrix3Xd scratch_;
-    std::vector<double> blockDisplacement_;  ///< each block's largest squared displacement since the build (beginStep)
+    /// Each block's (or trailing slot's) largest squared displacement since the build (beginStep),
+    /// on a cache line of its own: the threads update theirs at every run of grains behind the
+    /// pair loop.
+    struct alignas(64) Displacement {
+        double squared = 0.0;
+    };
+    std::vector<Displacement> blockDisplacement_;
     std::vector<Index> order_;
     std::vector<typename Law::PairConstants> pairConstants_;
     long long constantsBuild_ = -1;
