@@ -77,11 +77,14 @@ check "the first realizations are the single runs' (same bits)" \
     cmp -s "$out/dt0_2/postProcessing/energy/energy.dat" "$out2/dt0_2/postProcessing/energy/energy.dat"
 check "the realizations differ in their last bits" \
     bash -c "! cmp -s '$out2/dt0_2/0.0018/particles.vtp' '$out2/dt0_2_r2/0.0018/particles.vtp'"
+# The table's errors have 3 significant digits: the comparison allows their rounding (two equal
+# block errors give exactly one's over sqrt(2), which rounds either way: 0.00149 against
+# 0.00211 / sqrt(2) = 0.001492 in the portable build).
 for c in 5 9; do
     one=$(awk -v c="$c" '!/^#/ && $1 == 2 {print $c}' "$out/flowConvergence.dat")
     two=$(awk -v c="$c" '!/^#/ && $1 == 2 {print $c}' "$out2/flowConvergence.dat")
     check "column $c: the error over two realizations ($two) is at least the block error of one over sqrt(2) ($one)" \
-        awk -v a="$one" -v b="$two" 'BEGIN {exit !(b >= a / sqrt(2) * 0.999)}'
+        awk -v a="$one" -v b="$two" 'BEGIN {exit !(b >= a / sqrt(2) * 0.99)}'
 done
 
 [ "$failures" -eq 0 ] || { echo "$failures check(s) failed"; exit 1; }
