@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -199,8 +200,12 @@ void expectSameRun(solver::Scene const& a, solver::Scene const& b, neighbour::Ve
 /// and on two blocks, with list rebuilds and the grains sorted in space at each.
 template <class Law>
 void checkStepsJoined(char const* name, bool wet) {
-    for (int threads : {1, 2}) {
+    // Both damping velocities: the lagged ones are the grains' own, which the integration behind
+    // the pair loop changes while the loop still reads those of later grains.
+    for (auto [threads, damping] : {std::pair{1, integrate::DampingVelocity::predicted}, std::pair{2, integrate::DampingVelocity::predicted},
+                                    std::pair{1, integrate::DampingVelocity::lagged}, std::pair{2, integrate::DampingVelocity::lagged}}) {
         solver::RunControl control = chuteControl(2000, 0.02e-3);
+        control.dampingVelocity = damping;
         control.energyEvery = 600;  // observed steps between joined ones
         control.checkEvery = 500;
         solver::Scene single = chuteScene(wet ? 21u : 22u);
