@@ -58,10 +58,6 @@ Trailing<F> trailingPass(F f) {
 
 namespace detail {
 
-/// Whether the wet laws take the batched loop: with 8 lanes (AVX-512) it is faster than a pair at
-/// a time; with 2 (SSE2) a little slower (PairLoop's notes below).
-inline constexpr bool batchedWet = lanes::width >= 8;
-
 /// Nearest image of r_i - r_j for positions wrapped into [0, L) (the time loop wraps them every
 /// step): at most one period off, so a compare and a subtraction replace the division and
 /// rounding of Box::minimumImage.
@@ -389,7 +385,7 @@ void gatherLanes(Batch& b, Index grains, double const* radius, double const* v, 
 }
 #endif
 
-/// Batched (the dry law; the wet laws where batchedWet): the listed pairs are tested in list order
+/// Batched (every law): the listed pairs are tested in list order
 /// (with AVX-512 8 at a time, scanLanes; else one by one, below)
 /// (no square root: apart is d^2 > (R_i + R_j)^2, or beyond R_i + R_j + d_rupt for a bridged pair;
 /// those that no longer interact are released), and the interacting ones are
@@ -715,16 +711,14 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     return stats;
 }
 
-/// One pair at a time (the wet laws unless batchedWet): a bridged pair that is apart does the
-/// bridge's work only (the law's branch). On the full-size wet flow, one thread, paired medians of
-/// alternated 200-step runs: with 2 lanes (SSE2) the batched loop takes 1 / 0.96 of this one's
-/// time (15 runs); with 8 (AVX-512) it is faster, 1.03x-1.04x when a bridged pair apart did the
-/// contact part's work masked away (11 and 21 runs), and 1.13x more with those pairs in a batch
-/// of their own (15 and 21 runs).
-template <class Law, class Trailing = NoTrailing>
-PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::PairConstants const* constants, Trailing&& trailing = {}) {
+/// One pair at a time: a bridged pair that is apart does the bridge's work only (the law's
+/// branch). No longer the step's loop for any build (PairLoopOracleTest runs it against the
+/// oracle beside the batched one): on the full-size wet flow the batched loop is faster with any
+/// lanes, 1.195x with 2 (SSE2), 1.40x with 4 (AVX2; paired medians of 5 alternated 1,000-step
+/// runs, one thread, 2026-12-15), where it once took 1 / 0.96 of this one's time with 2 lanes.
+template <class Law>
+PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::PairConstants const* constants) {
     auto& [list, p, image, velocity, angularVelocity, dt, record, rowBegin, rowEnd, directEnd, spillForce, spillTorque, _] = r;
-    TrailingGrains<std::remove_reference_t<Trailing>> trail(trailing, r);
     PairLoopStatistics stats;
     auto const* const offsets = list.offsets().data();
     auto const* const partners = list.neighbours().data();
@@ -784,19 +778,14 @@ PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::
         torque[3 * i] += torqueI.x();
         torque[3 * i + 1] += torqueI.y();
         torque[3 * i + 2] += torqueI.z();
-        // Rows up to i are done, and with them every pair of the grains up to i.
-        if (i + 1 - trail.done >= 64) trail.upTo(i + 1);
     }
-    trail.upTo(rowEnd);
     return stats;
 }
 
-/// The rows of a law: batched for a dry law (every pair it evaluates is a contact) and, with 8
-/// lanes, for a wet one; a wet law one pair at a time with fewer lanes.
+/// The rows of a law: batched, dry or wet, with any lanes (pairRowsOnePass' notes).
 template <class Law, class Trailing>
 PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::PairConstants const* constants, Trailing& trailing) {
-    if constexpr (Law::hasCohesion && !batchedWet) return pairRowsOnePass(law, rows, constants, trailing);
-    else return pairRowsBatched(law, rows, constants, trailing);
+    return pairRowsBatched(law, rows, constants, trailing);
 }
 
 }  // namespace detail
