@@ -782,11 +782,6 @@ PairLoopStatistics pairRowsOnePass(Law const& law, Rows const& r, typename Law::
     return stats;
 }
 
-/// The rows of a law: batched, dry or wet, with any lanes (pairRowsOnePass' notes).
-template <class Law, class Trailing>
-PairLoopStatistics pairRows(Law const& law, Rows const& rows, typename Law::PairConstants const* constants, Trailing& trailing) {
-    return pairRowsBatched(law, rows, constants, trailing);
-}
 
 }  // namespace detail
 
@@ -823,9 +818,8 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
     Index const n = p.size();
     int const threads = list.threadCount();
     if (threads <= 1 || static_cast<Index>(list.offsets().size()) != n + 1) {
-        return detail::pairRows(
-            law, detail::Rows{list, p, image, velocity, angularVelocity, dt, record, 0, n, n, nullptr, nullptr}, constants,
-            trailing);
+        detail::Rows const rows{list, p, image, velocity, angularVelocity, dt, record, 0, n, n, nullptr, nullptr};
+        return detail::pairRowsBatched(law, rows, constants, trailing);
     }
     auto& blocks = list.partition();
     // Block t's first grain that no earlier block reads or spills onto.
@@ -842,10 +836,10 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
         auto& b = blocks[static_cast<std::size_t>(t)];
         std::fill(b.spillForce.begin(), b.spillForce.end(), 0.0);
         std::fill(b.spillTorque.begin(), b.spillTorque.end(), 0.0);
-        b.statistics = detail::pairRows(law,
-                                        detail::Rows{list, p, image, velocity, angularVelocity, dt, record, b.rowBegin, b.rowEnd,
-                                                     b.rowEnd, b.spillForce.data(), b.spillTorque.data(), {trailBegin(t), t}},
-                                        constants, trailing);
+        detail::Rows const rows{list,     p,          image,    velocity,           angularVelocity,     dt,
+                                record,   b.rowBegin, b.rowEnd, b.rowEnd,           b.spillForce.data(), b.spillTorque.data(),
+                                {trailBegin(t), t}};
+        b.statistics = detail::pairRowsBatched(law, rows, constants, trailing);
     };
     // The spills of the earlier blocks that fall on block `owner`'s grains [from, to), in block
     // order: each grain gets its own rows' forces first, then the earlier blocks' in order,
