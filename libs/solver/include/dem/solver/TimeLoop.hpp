@@ -210,6 +210,14 @@ private:
         });
     }
 
+    /// The rebuild check that rides on a first pass: each block's (or trailing slot's) largest
+    /// displacement reset, and the list's reference positions where they fit the grains (else null).
+    double const* startDisplacements() {
+        blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), {});
+        auto const& reference = list_.referencePositions();
+        return reference.cols() == scene_.particles.size() ? reference.data() : nullptr;
+    }
+
     /// A step's first pass over every grain (where the last step did not do it behind its pair loop).
     void beginStep() {
         auto& p = scene_.particles;
@@ -221,9 +229,7 @@ private:
                 dampingAngularVelocity_.resize(3, p.size());
             }
             // The list's rebuild check rides along: each block's largest displacement since the build.
-            auto const& reference = list_.referencePositions();
-            double const* const r = reference.cols() == p.size() ? reference.data() : nullptr;
-            blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), {});
+            double const* const r = startDisplacements();
             forEachBlock([&](Index block, Index begin, Index end) {
                 blockDisplacement_[static_cast<std::size_t>(block)].squared = integrator_.beginStep(
                     p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin, end, r, nullptr);
@@ -389,9 +395,7 @@ private:
         // The accumulators were cleared and the dashpot velocities set by beginStep.
         refreshPairConstants();
         if (trail) {
-            blockDisplacement_.assign(std::max<std::size_t>(1, list_.partition().size()), {});
-            auto const& reference = list_.referencePositions();
-            double const* const r = reference.cols() == p.size() ? reference.data() : nullptr;
+            double const* const r = startDisplacements();
             double const dt = control_.deltaT;
             Eigen::Vector3d const* const gravity = &scene_.gravity.acceleration;
             auto next = neighbour::trailingPass([&, r, dt, gravity](int slot, Index begin, Index end) {
