@@ -103,12 +103,12 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
     if (smallFraction > 0.0) {
         // The scan's lanes take 8 listed pairs at a time; where their rows are 8 grains or more
         // apart, it gathers the row grains instead of picking them from a few in a row: both ways are run.
-        std::vector<std::int32_t> rows;  // the row grain of each listed pair (VerletList::rows in AVX-512 builds)
+        std::vector<std::int32_t> rows;  // the row grain of each listed pair (VerletList::rows in AVX-512 and AVX2 builds)
         for (std::size_t i = 0; i + 1 < list.offsets().size(); ++i) {
             rows.insert(rows.end(), static_cast<std::size_t>(list.offsets()[i + 1] - list.offsets()[i]),
                         static_cast<std::int32_t>(i));
         }
-#ifdef DEM_PAIR_SCAN_AVX512
+#ifdef DEM_PAIR_SCAN_ROWS
         EXPECT_EQ(rows, list.rows());
 #else
         EXPECT_TRUE(list.rows().empty());

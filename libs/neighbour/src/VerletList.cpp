@@ -146,7 +146,7 @@ void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<
         for (Index i = begin; i < end; ++i) {
             auto const b = offsets_[static_cast<std::size_t>(i)], e = offsets_[static_cast<std::size_t>(i) + 1];
             std::sort(neighbours_.begin() + b, neighbours_.begin() + e);
-#ifdef DEM_PAIR_SCAN_AVX512
+#ifdef DEM_PAIR_SCAN_ROWS
             std::fill(rows_.begin() + b, rows_.begin() + e, static_cast<std::int32_t>(i));
 #endif
             for (auto k = b; k < e; ++k) {
@@ -170,7 +170,7 @@ void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<
         for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) offsets_[i + 1] += offsets_[i];
         neighbours_.resize(static_cast<std::size_t>(offsets_.back()));
         states_.assign(neighbours_.size(), contact::PairState{});
-#ifdef DEM_PAIR_SCAN_AVX512
+#ifdef DEM_PAIR_SCAN_ROWS
         rows_.resize(neighbours_.size());
 #else
         rows_.clear();

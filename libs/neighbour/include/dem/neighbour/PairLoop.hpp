@@ -22,9 +22,10 @@
 #include <omp.h>
 #endif
 
-#ifdef DEM_PAIR_SCAN_AVX512  // VerletList.hpp: the scan takes 8 listed pairs at a time
+#ifdef DEM_PAIR_SCAN_ROWS  // VerletList.hpp: the scan takes 8 (AVX-512) or 4 (AVX2) listed pairs at a time
 #include <immintrin.h>
 
+#include <array>
 #include <cstddef>
 #endif
 
@@ -137,8 +138,8 @@ bool interacting(contact::PairState& state, double squared, double touching, dou
     return true;
 }
 
-#ifdef DEM_PAIR_SCAN_AVX512
-/// A pair state as 8-byte words, for the AVX-512 loads and gathers of scanLanes and gatherLanes:
+#ifdef DEM_PAIR_SCAN_ROWS
+/// A pair state as 8-byte words, for the vector loads and gathers of scanLanes, scanFour and gatherLanes:
 /// the spring in the first three, the bridge and contact flags sharing one word, read as one.
 namespace stateWords {
 using contact::PairState;
@@ -149,6 +150,44 @@ inline constexpr int flagWord = static_cast<int>(offsetof(PairState, bridge) / 8
 inline constexpr long long bridgeBits = 0xffLL << (8 * (offsetof(PairState, bridge) % 8));
 inline constexpr long long contactBits = 0xffLL << (8 * (offsetof(PairState, contact) % 8));
 }  // namespace stateWords
+
+/// What a vector scan reads of the list: the states, partners and row grains of its listed
+/// pairs [begin, end), those of the rows [rowBegin, rowEnd).
+struct ListedPairs {
+    contact::PairState* states;
+    std::int32_t const* partners;
+    std::int32_t const* rowOf;
+    std::int32_t begin, end;
+    ListedPairs(VerletList& list, Index rowBegin, Index rowEnd)
+        : states(list.states().data()), partners(list.neighbours().data()), rowOf(list.rows().data()),
+          begin(list.offsets()[static_cast<std::size_t>(rowBegin)]), end(list.offsets()[static_cast<std::size_t>(rowEnd)]) {}
+};
+
+/// The pairs of a vector scan's lanes `released` (bits from the lane of list entry k0 on), which
+/// no longer interact with a spring or bridge left, let go of them (rare).
+template <class Law>
+void releaseLanes(contact::PairState* states, std::int32_t k0, unsigned released) {
+    while (released != 0) [[unlikely]] {
+        Law::release(states[k0 + __builtin_ctz(released)]);
+        released &= released - 1;
+    }
+}
+
+/// A batch that got `added` pairs at its end: evaluated once it has no room for `lanes` more (a
+/// vector scan's group), then `after()`.
+template <int lanes, class EvaluateBatch, class After>
+void advanceBatch(contact::PairCandidates& t, int& size, int added, EvaluateBatch&& evaluateBatch, After&& after) {
+    size += added;
+    if (size > contact::PairCandidates::capacity - lanes) {
+        t.size = size;
+        evaluateBatch();
+        size = 0;
+        after();
+    }
+}
+#endif
+
+#ifdef DEM_PAIR_SCAN_AVX512
 
 /// The numbers of 8 lanes' row grains i where they lie within 8 grains of the first lane's,
 /// `first` (and first + 8 <= the grain count): one plain load of 8 entries (or 3 of 24) and
@@ -199,12 +238,7 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
                int& apart, Evaluate&& evaluate, EvaluateApart&& evaluateApart, AfterBatch&& afterBatch) {
     using stateWords::bridgeBits, stateWords::contactBits, stateWords::flagWord;
     constexpr int wordsPerState = stateWords::perState;
-    constexpr int capacity = contact::PairCandidates::capacity;
-    auto* const states = list.states().data();
-    auto const* const partners = list.neighbours().data();
-    auto const* const rowOf = list.rows().data();
-    std::int32_t const kBegin = list.offsets()[static_cast<std::size_t>(rowBegin)];
-    std::int32_t const kEnd = list.offsets()[static_cast<std::size_t>(rowEnd)];
+    auto const [states, partners, rowOf, kBegin, kEnd] = ListedPairs(list, rowBegin, rowEnd);
     // Not periodic: a half period of infinity (Box::displacement), which no separation exceeds.
     __m512d const halfX = _mm512_set1_pd(periods.hx), halfY = _mm512_set1_pd(periods.hy);
     __m512d const minusHalfX = _mm512_set1_pd(-periods.hx), minusHalfY = _mm512_set1_pd(-periods.hy);
@@ -284,20 +318,11 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
         // No longer interacting, with a spring or bridge left: released (rare).
         unsigned released = _mm512_mask_test_epi64_mask(valid & static_cast<__mmask8>(~interacts), flags,
                                                         _mm512_set1_epi64(bridgeBits | contactBits));
-        while (released != 0) [[unlikely]] {
-            Law::release(states[k0 + __builtin_ctz(released)]);
-            released &= released - 1;
-        }
+        releaseLanes<Law>(states, k0, released);
         // The chosen lanes at a batch's end; the batch evaluated once it has no room for 8 more.
         auto const append = [&](contact::PairCandidates& t, int& size, __mmask8 m, auto&& evaluateBatch) {
             put(t, size, m, slot, i, j, dx, dy, dz, d2);
-            size += __builtin_popcount(m);
-            if (size > capacity - 8) {
-                t.size = size;
-                evaluateBatch();
-                size = 0;
-                afterBatch(r0, contacts, apart);
-            }
+            advanceBatch<8>(t, size, __builtin_popcount(m), evaluateBatch, [&] { afterBatch(r0, contacts, apart); });
         };
         append(b, contacts, inContact, evaluate);
         if constexpr (Law::hasCohesion) append(bridges, apart, static_cast<__mmask8>(interacts & ~inContact), evaluateApart);
@@ -385,8 +410,135 @@ void gatherLanes(Batch& b, Index grains, double const* radius, double const* v, 
 }
 #endif
 
+#ifdef DEM_PAIR_SCAN_AVX2
+/// Permutes that compress the lanes a 4-bit mask picks to the front, for AVX2, which has no
+/// compressing store: for each mask, the 32-bit elements to take of 4 doubles (two each) and of
+/// 4 32-bit integers. The entries past the picked lanes repeat element 0 (nothing reads them:
+/// the batches' pad() overwrites them before an evaluation).
+struct CompressPermutes {
+    alignas(32) std::int32_t doubles[16][8];
+    alignas(32) std::int32_t words[16][8];
+};
+inline constexpr CompressPermutes compressPermutes = [] {
+    CompressPermutes t{};
+    for (int m = 0; m < 16; ++m) {
+        int at = 0;
+        for (int l = 0; l < 4; ++l) {
+            if ((m >> l & 1) == 0) continue;
+            t.doubles[m][2 * at] = 2 * l;
+            t.doubles[m][2 * at + 1] = 2 * l + 1;
+            t.words[m][at] = l;
+            ++at;
+        }
+    }
+    return t;
+}();
+
+/// The batched loop's scan with AVX2 (and FMA), 4 listed pairs at a time across rows
+/// (VerletList::rows): scanLanes' tests on the same numbers, with gathers for both grains'
+/// positions and radii and the pairs' flags, and each batch's pairs compressed into its end by
+/// table-driven permutes. A batch is evaluated once it has no room for 4 more pairs. With the
+/// scalar scan cut at the same places, 50,000 steps of each full-size flow give identical time
+/// folders. One thread, full-size flows, an AVX2 build (`-march=haswell`) on the Intel host:
+/// wet 1.137x (paired median of 7 alternated 2,000-step runs; the scalar scan writes a wet
+/// law's every pair at both batches' ends), dry 0.98x-1.03x (three invocations of 5-9 rounds).
+/// afterBatch(row, contacts, apart) as in scanLanes.
+template <class Law, class Evaluate, class EvaluateApart, class AfterBatch>
+void scanFour(VerletList& list, double const* x, double const* radius, NearestImage const& periods, double reach,
+              Index rowBegin, Index rowEnd, contact::PairBatch& b, contact::BridgeBatch& bridges, int& contacts, int& apart,
+              Evaluate&& evaluate, EvaluateApart&& evaluateApart, AfterBatch&& afterBatch) {
+    using stateWords::bridgeBits, stateWords::contactBits, stateWords::flagWord;
+    constexpr int wordsPerState = stateWords::perState;
+    auto const [states, partners, rowOf, kBegin, kEnd] = ListedPairs(list, rowBegin, rowEnd);
+    auto const* const words = reinterpret_cast<long long const*>(states);
+    // Not periodic: a half period of infinity (Box::displacement), which no separation exceeds.
+    __m256d const halfX = _mm256_set1_pd(periods.hx), halfY = _mm256_set1_pd(periods.hy);
+    __m256d const minusHalfX = _mm256_set1_pd(-periods.hx), minusHalfY = _mm256_set1_pd(-periods.hy);
+    __m256d const periodX = _mm256_set1_pd(periods.lx), periodY = _mm256_set1_pd(periods.ly);
+    [[maybe_unused]] __m256d const reachLanes = _mm256_set1_pd(reach);
+    __m128i const iota = _mm_setr_epi32(0, 1, 2, 3);
+    __m256i const noFlags = _mm256_setzero_si256();
+    // Gathers of all 4 lanes (with a source of zeros: _mm256_i32gather_pd's undefined one set
+    // GCC 12's -Wmaybe-uninitialized off).
+    auto const gather = [all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1))](double const* a, __m128i at) {
+        return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), a, at, all, 8);
+    };
+    auto const put = [](contact::PairCandidates& t, int at, int m, __m128i slot, __m128i i, __m128i j, __m256d dx, __m256d dy,
+                        __m256d dz, __m256d d2) {
+        __m256i const pd = _mm256_load_si256(reinterpret_cast<__m256i const*>(compressPermutes.doubles[m]));
+        __m256i const pw = _mm256_load_si256(reinterpret_cast<__m256i const*>(compressPermutes.words[m]));
+        auto const words4 = [pw](__m128i a) { return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_zextsi128_si256(a), pw)); };
+        auto const doubles4 = [pd](__m256d a) { return _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(a), pd)); };
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(t.slot + at), words4(slot));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(t.row + at), words4(i));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(t.partner + at), words4(j));
+        _mm256_storeu_pd(t.dx + at, doubles4(dx));
+        _mm256_storeu_pd(t.dy + at, doubles4(dy));
+        _mm256_storeu_pd(t.dz + at, doubles4(dz));
+        _mm256_storeu_pd(t.distance2 + at, doubles4(d2));
+    };
+    // d - L where d > L/2, d + L where d < -L/2 (NearestImage::apply).
+    auto const nearest = [](__m256d d, __m256d half, __m256d minusHalf, __m256d period) {
+        __m256d const over = _mm256_cmp_pd(d, half, _CMP_GT_OQ), under = _mm256_cmp_pd(d, minusHalf, _CMP_LT_OQ);
+        return _mm256_blendv_pd(_mm256_blendv_pd(d, _mm256_sub_pd(d, period), over), _mm256_add_pd(d, period), under);
+    };
+    for (std::int32_t k0 = kBegin; k0 < kEnd; k0 += 4) {
+        int const left = kEnd - k0;
+        int const valid = left >= 4 ? 0xf : (1 << left) - 1;
+        __m128i const validWords = _mm_cmpgt_epi32(_mm_set1_epi32(left), iota);
+        __m128i const slot = _mm_add_epi32(_mm_set1_epi32(k0), iota);
+        // Lanes past the end: grain 0 (valid addresses for the gathers), masked out below.
+        __m128i const j = _mm_maskload_epi32(partners + k0, validWords);
+        __m128i const i = _mm_maskload_epi32(rowOf + k0, validWords);
+        __m128i const i3 = _mm_add_epi32(i, _mm_add_epi32(i, i)), j3 = _mm_add_epi32(j, _mm_add_epi32(j, j));
+        __m256d const dx = nearest(_mm256_sub_pd(gather(x, i3), gather(x, j3)), halfX, minusHalfX, periodX);
+        __m256d const dy =
+            nearest(_mm256_sub_pd(gather(x + 1, i3), gather(x + 1, j3)), halfY, minusHalfY, periodY);
+        __m256d const dz = _mm256_sub_pd(gather(x + 2, i3), gather(x + 2, j3));
+        // |r_ij|^2 as the scalar scan's dx * dx + dy * dy + dz * dz.
+        __m256d const d2 = _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy)));
+        __m256d const touching = _mm256_add_pd(gather(radius, i), gather(radius, j));
+        __m256i flags;
+        if (valid == 0xf) {
+            // The 4 states are 4 x 32 bytes in a row: 4 loads and 3 shuffles instead of a gather.
+            static_assert(wordsPerState == 4 && flagWord == 3);
+            auto const* const at = reinterpret_cast<__m256i const*>(words + 4 * static_cast<std::ptrdiff_t>(k0));
+            __m256i const s01 = _mm256_unpackhi_epi64(_mm256_loadu_si256(at), _mm256_loadu_si256(at + 1));
+            __m256i const s23 = _mm256_unpackhi_epi64(_mm256_loadu_si256(at + 2), _mm256_loadu_si256(at + 3));
+            flags = _mm256_permute2x128_si256(s01, s23, 0x31);
+        } else {
+            __m128i const flagAt = _mm_add_epi32(_mm_mullo_epi32(slot, _mm_set1_epi32(wordsPerState)), _mm_set1_epi32(flagWord));
+            flags = _mm256_mask_i32gather_epi64(noFlags, words, flagAt, _mm256_cvtepi32_epi64(validWords), 8);
+        }
+        auto const any = [flags, noFlags](long long bits) {
+            return ~_mm256_movemask_pd(_mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(flags, _mm256_set1_epi64x(bits)), noFlags))) & 0xf;
+        };
+        __m256d range = touching;
+        if constexpr (Law::hasCohesion) {
+            __m256d const bridged = _mm256_castsi256_pd(_mm256_xor_si256(
+                _mm256_cmpeq_epi64(_mm256_and_si256(flags, _mm256_set1_epi64x(bridgeBits)), noFlags), _mm256_set1_epi64x(-1)));
+            range = _mm256_blendv_pd(touching, _mm256_add_pd(touching, reachLanes), bridged);
+        }
+        int const interacts = valid & _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(range, range), _CMP_LE_OQ));
+        int inContact = interacts;
+        if constexpr (Law::hasCohesion) inContact = interacts & _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(touching, touching), _CMP_LE_OQ));
+        // No longer interacting, with a spring or bridge left: released (rare).
+        unsigned released = static_cast<unsigned>(valid & ~interacts & any(bridgeBits | contactBits));
+        releaseLanes<Law>(states, k0, released);
+        std::int32_t const r0 = rowOf[k0];
+        // The chosen lanes at a batch's end; the batch evaluated once it has no room for 4 more.
+        auto const append = [&](contact::PairCandidates& t, int& size, int m, auto&& evaluateBatch) {
+            put(t, size, m, slot, i, j, dx, dy, dz, d2);
+            advanceBatch<4>(t, size, __builtin_popcount(static_cast<unsigned>(m)), evaluateBatch, [&] { afterBatch(r0, contacts, apart); });
+        };
+        append(b, contacts, inContact, evaluate);
+        if constexpr (Law::hasCohesion) append(bridges, apart, interacts & ~inContact, evaluateApart);
+    }
+}
+#endif
+
 /// Batched (every law): the listed pairs are tested in list order
-/// (with AVX-512 8 at a time, scanLanes; else one by one, below)
+/// (with AVX-512 8 at a time, scanLanes; with AVX2 4 at a time, scanFour; else one by one, below)
 /// (no square root: apart is d^2 > (R_i + R_j)^2, or beyond R_i + R_j + d_rupt for a bridged pair;
 /// those that no longer interact are released), and the interacting ones are
 /// gathered without a branch on the test (each pair is written at a batch's end, which only an
@@ -645,6 +797,8 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
 #ifdef DEM_PAIR_SCAN_AVX512
     scanLanes<Law>(list, x, radius, p.size(), periods, reach, rowBegin, rowEnd, b, bridges, contacts, apart, evaluate, evaluateApart,
                    afterBatch);
+#elif defined(DEM_PAIR_SCAN_AVX2)
+    scanFour<Law>(list, x, radius, periods, reach, rowBegin, rowEnd, b, bridges, contacts, apart, evaluate, evaluateApart, afterBatch);
 #else
     for (Index i = rowBegin; i < rowEnd; ++i) {
         auto const begin = offsets[i], end = offsets[i + 1];

@@ -21,6 +21,13 @@
 /// The batched pair loop's scan (PairLoop.hpp) takes 8 listed pairs at a time across rows
 /// (gathers, masks, compressed stores), and the list keeps each pair's row grain for it.
 #define DEM_PAIR_SCAN_AVX512 1
+#elif defined(__AVX2__) && defined(__FMA__)
+/// The same with AVX2: 4 listed pairs at a time (gathers, compression by table-driven permutes).
+#define DEM_PAIR_SCAN_AVX2 1
+#endif
+#if defined(DEM_PAIR_SCAN_AVX512) || defined(DEM_PAIR_SCAN_AVX2)
+/// Either scan across rows: the list keeps each listed pair's row grain (VerletList::rows).
+#define DEM_PAIR_SCAN_ROWS 1
 #endif
 
 #include <algorithm>
@@ -131,8 +138,8 @@ public:
     std::vector<std::int32_t> const& offsets() const { return offsets_; }
     std::vector<std::int32_t> const& neighbours() const { return neighbours_; }
     /// The row grain i of each listed pair, alongside neighbours(): for the pair loop's scan,
-    /// which takes the pairs lanes at a time across rows (AVX-512). Empty in builds without that
-    /// scan (DEM_PAIR_SCAN_AVX512), which do not need it.
+    /// which takes the pairs lanes at a time across rows (AVX-512 or AVX2). Empty in builds
+    /// without such a scan (DEM_PAIR_SCAN_ROWS), which do not need it.
     std::vector<std::int32_t> const& rows() const { return rows_; }
     std::vector<contact::PairState>& states() { return states_; }
     std::vector<contact::PairState> const& states() const { return states_; }
