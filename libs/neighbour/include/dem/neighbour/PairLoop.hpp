@@ -329,82 +329,146 @@ void scanLanes(VerletList& list, double const* x, double const* radius, Index gr
     }
 }
 
-/// What the batched loop gathers of each pair of a batch, 8 pairs at a time with AVX-512 gathers
-/// and whole-lane stores (pair by pair, a contact's 18 to 21 numbers were as many loads and
-/// stores): radii, v_i - v_j and a wet law's constants (given: `constants` not null, or a dry
+#endif
+
+#ifdef DEM_PAIR_SCAN_ROWS
+/// The vector operations of gatherLanes on one group of a batch's pairs: 8 lanes with AVX-512,
+/// 4 with AVX2 (whose masks are lanes of all-ones rather than bits).
+#ifdef DEM_PAIR_SCAN_AVX512
+struct GatherOps {
+    static constexpr int width = 8;
+    using D = __m512d;  ///< a double per lane
+    using I = __m256i;  ///< a 32-bit index per lane
+    using M = __mmask8;
+    static M first(int count) { return static_cast<M>(count >= 8 ? 0xff : (1u << count) - 1u); }
+    static I indices(std::int32_t const* p, M m) { return _mm256_maskz_loadu_epi32(m, p); }
+    static I plus(I a, I b) { return _mm256_add_epi32(a, b); }
+    static I constant(std::int32_t c) { return _mm256_set1_epi32(c); }
+    static D broadcast(double v) { return _mm512_set1_pd(v); }
+    static D gather(D fallback, M m, I at, double const* base) { return _mm512_mask_i32gather_pd(fallback, m, at, base, 8); }
+    static D minus(D a, D b) { return _mm512_sub_pd(a, b); }
+    static void store(double* p, D a) { _mm512_storeu_pd(p, a); }
+    /// 1.0 where the 64-bit word at[l] of `words` has any of `bits`, else 0.0.
+    static D flagged(M m, I at, long long const* words, long long bits) {
+        __m512i const w = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), m, at, words, 8);
+        return _mm512_maskz_mov_pd(_mm512_test_epi64_mask(w, _mm512_set1_epi64(bits)), _mm512_set1_pd(1.0));
+    }
+};
+#else
+struct GatherOps {
+    static constexpr int width = 4;
+    using D = __m256d;
+    using I = __m128i;
+    struct M {
+        __m128i words;   ///< all-ones 32-bit lanes where valid
+        __m256d doubles; ///< the same as 64-bit lanes
+    };
+    static M first(int count) {
+        __m128i const w = _mm_cmpgt_epi32(_mm_set1_epi32(count), _mm_setr_epi32(0, 1, 2, 3));
+        return {w, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(w))};
+    }
+    static I indices(std::int32_t const* p, M m) { return _mm_maskload_epi32(p, m.words); }
+    static I plus(I a, I b) { return _mm_add_epi32(a, b); }
+    static I constant(std::int32_t c) { return _mm_set1_epi32(c); }
+    static D broadcast(double v) { return _mm256_set1_pd(v); }
+    static D gather(D fallback, M m, I at, double const* base) { return _mm256_mask_i32gather_pd(fallback, base, at, m.doubles, 8); }
+    static D minus(D a, D b) { return _mm256_sub_pd(a, b); }
+    static void store(double* p, D a) { _mm256_storeu_pd(p, a); }
+    static D flagged(M m, I at, long long const* words, long long bits) {
+        __m256i const w = _mm256_mask_i32gather_epi64(_mm256_setzero_si256(), words, at, _mm256_castpd_si256(m.doubles), 8);
+        __m256i const none = _mm256_cmpeq_epi64(_mm256_and_si256(w, _mm256_set1_epi64x(bits)), _mm256_setzero_si256());
+        return _mm256_andnot_pd(_mm256_castsi256_pd(none), _mm256_set1_pd(1.0));
+    }
+};
+#endif
+static_assert(GatherOps::width == lanes::width);
+
+/// What the batched loop gathers of each pair of a batch, lanes::width pairs at a time with
+/// gathers and whole-lane stores (pair by pair, a contact's 18 to 21 numbers were as many loads
+/// and stores): radii, v_i - v_j and a wet law's constants (given: `constants` not null, or a dry
 /// law); for a contact batch also w_i, w_j, the spring and a wet law's bridge flag. The same
 /// numbers as the scalar loops in pairRowsBatched; the lanes past the batch's end get pad()'s.
-/// For a contact batch, `prefetch` takes the partners of the next 8 pairs, as the scalar loop
-/// does, and `geometry` (m, R_i, R_j, v_i - v_j, w_i, w_j) gets each 8 lanes' numbers as they are
-/// gathered (no round trip through the batch); a bridge batch calls neither. Paired medians of 7
-/// to 9 alternated 1,000-step runs, full-size flows, one thread: the contact batch's gathers
-/// wet 1.056x, dry 1.03x; the bridge batch's wet 1.008x; the geometry from the gathered lanes dry
-/// 1.02x, wet 1.01x. The row grains' radii, v and w from plain loads where the 8 rows lie within
-/// 8 grains (NearbyRows, as the scan takes their positions): dry 1.038x, wet 1.020x (paired
-/// medians of 11 alternated 2,000-step runs), the same bits.
+/// For a contact batch, `prefetch` takes the partners of the pairs 8 on, as the scalar loop
+/// does, and `geometry` (m, R_i, R_j, v_i - v_j, w_i, w_j) gets each group's numbers as they are
+/// gathered (no round trip through the batch); a bridge batch calls neither. AVX-512, paired
+/// medians of 7 to 9 alternated 1,000-step runs, full-size flows, one thread: the contact
+/// batch's gathers wet 1.056x, dry 1.03x; the bridge batch's wet 1.008x; the geometry from the
+/// gathered lanes dry 1.02x, wet 1.01x. The row grains' radii, v and w from plain loads where the
+/// 8 rows lie within 8 grains (NearbyRows, as the scan takes their positions; AVX-512 only): dry
+/// 1.038x, wet 1.020x (paired medians of 11 alternated 2,000-step runs), the same bits.
 template <class Law, class Batch, class Prefetch, class Geometry>
-void gatherLanes(Batch& b, Index grains, double const* radius, double const* v, double const* w, contact::PairState const* states,
-                 typename Law::PairConstants const* constants, Prefetch const& prefetch, Geometry const& geometry) {
+void gatherLanes(Batch& b, [[maybe_unused]] Index grains, double const* radius, double const* v, double const* w,
+                 contact::PairState const* states, typename Law::PairConstants const* constants, Prefetch const& prefetch,
+                 Geometry const& geometry) {
+    using O = GatherOps;
+    using D = O::D;
+    using I = O::I;
+    constexpr int width = O::width;
     constexpr bool contacts = std::is_same_v<Batch, contact::PairBatch>;
     static_assert(stateWords::perState == 4);  // the spring's words at 4 k (k4 below)
     [[maybe_unused]] auto const* const words = reinterpret_cast<double const*>(states);
     int const n = b.size;
-    __m512d const zero = _mm512_setzero_pd(), quarter = _mm512_set1_pd(0.25);
-    auto const three = [](__m256i a) { return _mm256_add_epi32(a, _mm256_add_epi32(a, a)); };
-    for (int m = 0; m < n; m += 8) {
+    D const zero = O::broadcast(0.0), quarter = O::broadcast(0.25);
+    auto const three = [](I a) { return O::plus(a, O::plus(a, a)); };
+    for (int m = 0; m < n; m += width) {
         if constexpr (contacts) {
-            for (int q = m + 8; q < std::min(m + 16, n); ++q) prefetch(b.partner[q]);
+            for (int q = m + 8; q < std::min(m + 8 + width, n); ++q) prefetch(b.partner[q]);
         }
-        auto const valid = static_cast<__mmask8>(n - m >= 8 ? 0xff : (1u << (n - m)) - 1u);
-        __m256i const i = _mm256_maskz_loadu_epi32(valid, b.row + m), j = _mm256_maskz_loadu_epi32(valid, b.partner + m);
-        __m256i const k = _mm256_maskz_loadu_epi32(valid, b.slot + m);
-        __m256i const i3 = three(i), j3 = three(j);
+        auto const valid = O::first(n - m);
+        I const i = O::indices(b.row + m, valid), j = O::indices(b.partner + m, valid);
+        I const k = O::indices(b.slot + m, valid);
+        I const i3 = three(i), j3 = three(j);
+        I const k2 = O::plus(k, k), k4 = O::plus(k2, k2);
         // The row grains' numbers: the 8 pairs' rows are a few grains in a row (sorted by row),
-        // picked from plain loads where they lie within 8 grains (NearbyRows), else gathered.
+        // picked from plain loads where they lie within 8 grains (NearbyRows, AVX-512), else gathered.
+#ifdef DEM_PAIR_SCAN_AVX512
         std::int32_t const r0 = b.row[m];
         bool const nearby = b.row[m + 7 - __builtin_clz(valid) + 24] - r0 < 8 && r0 + 8 <= grains;
         NearbyRows const rows(r0, i, valid);  // a few register operations; used where nearby
-        auto const rowTriple = [&](double const* a, __m512d out[3]) {
+#else
+        constexpr bool nearby = false;
+        struct {
+            D scalar(double const*, D fallback) const { return fallback; }
+            void triple(double const*, D, D*) const {}
+        } const rows;
+#endif
+        auto const rowTriple = [&](double const* a, D out[3]) {
             if (nearby) rows.triple(a, zero, out);
-            else for (int d = 0; d < 3; ++d) out[d] = _mm512_mask_i32gather_pd(zero, valid, i3, a + d, 8);
+            else for (int d = 0; d < 3; ++d) out[d] = O::gather(zero, valid, i3, a + d);
         };
-        __m512d const ri = nearby ? rows.scalar(radius, quarter) : _mm512_mask_i32gather_pd(quarter, valid, i, radius, 8);
-        __m512d const rj = _mm512_mask_i32gather_pd(quarter, valid, j, radius, 8);
-        _mm512_storeu_pd(b.radiusI + m, ri);
-        _mm512_storeu_pd(b.radiusJ + m, rj);
-        __m512d dv[3], vi[3];
+        D const ri = nearby ? rows.scalar(radius, quarter) : O::gather(quarter, valid, i, radius);
+        D const rj = O::gather(quarter, valid, j, radius);
+        O::store(b.radiusI + m, ri);
+        O::store(b.radiusJ + m, rj);
+        D dv[3], vi[3];
         rowTriple(v, vi);
-        for (int d = 0; d < 3; ++d) dv[d] = _mm512_sub_pd(vi[d], _mm512_mask_i32gather_pd(zero, valid, j3, v + d, 8));
-        [[maybe_unused]] __m256i const k4 = _mm256_slli_epi32(k, 2);
+        for (int d = 0; d < 3; ++d) dv[d] = O::minus(vi[d], O::gather(zero, valid, j3, v + d));
         if constexpr (contacts) {
-            __m512d wi[3], wj[3];
+            D wi[3], wj[3];
             double* const spring[3] = {b.sx, b.sy, b.sz};
             rowTriple(w, wi);
             for (int d = 0; d < 3; ++d) {
-                wj[d] = _mm512_mask_i32gather_pd(zero, valid, j3, w + d, 8);
-                _mm512_storeu_pd(spring[d] + m, _mm512_mask_i32gather_pd(zero, valid, k4, words + d, 8));
+                wj[d] = O::gather(zero, valid, j3, w + d);
+                O::store(spring[d] + m, O::gather(zero, valid, k4, words + d));
             }
             using lanes::Real;
-            auto const real = [](__m512d a) { return reinterpret_cast<Real>(a); };
+            auto const real = [](D a) { return reinterpret_cast<Real>(a); };
             geometry(m, real(ri), real(rj), real(dv[0]), real(dv[1]), real(dv[2]), real(wi[0]), real(wi[1]), real(wi[2]),
                      real(wj[0]), real(wj[1]), real(wj[2]));
         } else {
             double* const dvOut[3] = {b.dvx, b.dvy, b.dvz};
-            for (int d = 0; d < 3; ++d) _mm512_storeu_pd(dvOut[d] + m, dv[d]);
+            for (int d = 0; d < 3; ++d) O::store(dvOut[d] + m, dv[d]);
         }
         if constexpr (Law::hasCohesion) {
             if constexpr (contacts) {
-                __m512i const flags = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), valid,
-                                                                  _mm256_add_epi32(k4, _mm256_set1_epi32(stateWords::flagWord)), words, 8);
-                __mmask8 const bridged = _mm512_test_epi64_mask(flags, _mm512_set1_epi64(stateWords::bridgeBits));
-                _mm512_storeu_pd(b.bridged + m, _mm512_maskz_mov_pd(bridged, _mm512_set1_pd(1.0)));
+                O::store(b.bridged + m, O::flagged(valid, O::plus(k4, O::constant(stateWords::flagWord)),
+                                                   reinterpret_cast<long long const*>(states), stateWords::bridgeBits));
             }
             using Constants = typename Law::PairConstants;
             static_assert(sizeof(Constants) == 16 && offsetof(Constants, pull) == 0 && offsetof(Constants, inverseDecay) == 8);
             auto const* const c = reinterpret_cast<double const*>(constants);
-            __m256i const k2 = _mm256_slli_epi32(k, 1);
-            _mm512_storeu_pd(b.pull + m, _mm512_mask_i32gather_pd(zero, valid, k2, c, 8));
-            _mm512_storeu_pd(b.inverseDecay + m, _mm512_mask_i32gather_pd(zero, valid, k2, c + 1, 8));
+            O::store(b.pull + m, O::gather(zero, valid, k2, c));
+            O::store(b.inverseDecay + m, O::gather(zero, valid, k2, c + 1));
         }
     }
 }
@@ -665,7 +729,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             __builtin_prefetch(forceOnJ(j), 1);
             __builtin_prefetch(torqueOnJ(j), 1);
         };
-#ifdef DEM_PAIR_SCAN_AVX512
+#ifdef DEM_PAIR_SCAN_ROWS
         if (!Law::hasCohesion || constants != nullptr) {
             b.pad();  // the candidates of the lanes past the end, which the geometry reads
             gatherLanes<Law>(b, p.size(), radius, v, spin, pairStates, constants, prefetchPartner, geometry);
@@ -739,7 +803,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             auto* const pairStates = states;
             PairForceRecord* const forces = record;
             int const n = c.size;
-#ifdef DEM_PAIR_SCAN_AVX512
+#ifdef DEM_PAIR_SCAN_ROWS
             if (constants != nullptr) {
                 gatherLanes<Law>(c, p.size(), radius, v, nullptr, nullptr, constants, nullptr, nullptr);
             } else
