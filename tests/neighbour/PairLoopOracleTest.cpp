@@ -1,6 +1,6 @@
-// The pair loop (batched for the dry law; for the wet laws batched with 8 lanes, else one pair at
-// a time; both wet loops are also run directly, whatever the build; with and without the per-pair
-// constants) against a brute-force oracle: every pair of grains evaluated with the
+// The pair loop (batched for every law, its scan 8 listed pairs at a time with AVX-512, 4 with
+// AVX2, else one by one; the old one-pair-at-a-time wet loop is also run directly, whatever the
+// build; with and without the per-pair constants) against a brute-force oracle: every pair of grains evaluated with the
 // law's one-pair operator(), PairGeometry and pairKinematics, its history kept by grain pair.
 // Over several evaluations (springs grow, slide on the Coulomb cap, bridges form and break) the
 // forces, torques and pair states agree to round-off, on one thread and on three row blocks.
@@ -202,5 +202,32 @@ TEST(PairLoopOracle, WetLoopOnASparseSceneMatchesOnePairAtATime) {
 }
 TEST(PairLoopOracle, DryBatchedLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::DryContact>(false, 7, 3); }
 TEST(PairLoopOracle, WetLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 8, 3); }
+
+#ifdef DEM_PAIR_SCAN_AVX2
+// The AVX2 scan's compression (no compressing store there): for each of the 16 masks of 4 lanes,
+// the table's permutes bring the chosen lanes' doubles and 32-bit words to the front in order,
+// as the scan applies them.
+TEST(PairLoopOracle, AvxTwoScanCompressesTheChosenLanesInOrder) {
+    auto const& table = neighbour::detail::compressPermutes;
+    for (int m = 0; m < 16; ++m) {
+        std::vector<int> chosen;
+        for (int l = 0; l < 4; ++l) {
+            if ((m >> l & 1) != 0) chosen.push_back(l);
+        }
+        __m256d const doubles = _mm256_setr_pd(10.5, 11.5, 12.5, 13.5);
+        __m256i const words = _mm256_setr_epi32(20, 21, 22, 23, -1, -1, -1, -1);
+        alignas(32) double d[4];
+        alignas(32) std::int32_t w[8];
+        _mm256_store_pd(d, _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(
+                               _mm256_castpd_si256(doubles), _mm256_load_si256(reinterpret_cast<__m256i const*>(table.doubles[m])))));
+        _mm256_store_si256(reinterpret_cast<__m256i*>(w),
+                           _mm256_permutevar8x32_epi32(words, _mm256_load_si256(reinterpret_cast<__m256i const*>(table.words[m]))));
+        for (std::size_t a = 0; a < chosen.size(); ++a) {
+            EXPECT_EQ(d[a], 10.5 + chosen[a]) << "mask " << m << ", entry " << a;
+            EXPECT_EQ(w[a], 20 + chosen[a]) << "mask " << m << ", entry " << a;
+        }
+    }
+}
+#endif
 
 }  // namespace
