@@ -500,8 +500,8 @@ inline constexpr CompressPermutes compressPermutes = [] {
 
 /// The batched loop's scan with AVX2 (and FMA), 4 listed pairs at a time across rows
 /// (VerletList::rows): scanLanes' tests on the same numbers, with gathers for both grains'
-/// positions and radii and the pairs' flags, and each batch's pairs compressed into its end by
-/// table-driven permutes. A batch is evaluated once it has no room for 4 more pairs. With the
+/// positions and radii, the pairs' flags from 4 plain loads (gathered in a block's last group),
+/// and each batch's pairs compressed into its end by table-driven permutes. A batch is evaluated once it has no room for 4 more pairs. With the
 /// scalar scan cut at the same places, 50,000 steps of each full-size flow give identical time
 /// folders. One thread, full-size flows, an AVX2 build (`-march=haswell`) on the Intel host:
 /// wet 1.137x (paired median of 7 alternated 2,000-step runs; the scalar scan writes a wet
