@@ -25,7 +25,6 @@
 #ifdef DEM_PAIR_SCAN_ROWS  // VerletList.hpp: the scan takes 8 (AVX-512) or 4 (AVX2) listed pairs at a time
 #include <immintrin.h>
 
-#include <array>
 #include <cstddef>
 #endif
 
@@ -522,10 +521,10 @@ void scanFour(VerletList& list, double const* x, double const* radius, NearestIm
     [[maybe_unused]] __m256d const reachLanes = _mm256_set1_pd(reach);
     __m128i const iota = _mm_setr_epi32(0, 1, 2, 3);
     __m256i const noFlags = _mm256_setzero_si256();
-    // Gathers of all 4 lanes (with a source of zeros: _mm256_i32gather_pd's undefined one set
+    // Gathers of all 4 lanes, with a source of zeros (_mm256_i32gather_pd's undefined one set
     // GCC 12's -Wmaybe-uninitialized off).
-    auto const gather = [all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1))](double const* a, __m128i at) {
-        return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), a, at, all, 8);
+    auto const gather = [all = GatherOps::first(4), zero = GatherOps::broadcast(0.0)](double const* a, __m128i at) {
+        return GatherOps::gather(zero, all, at, a);
     };
     auto const put = [](contact::PairCandidates& t, int at, int m, __m128i slot, __m128i i, __m128i j, __m256d dx, __m256d dy,
                         __m256d dz, __m256d d2) {
@@ -549,11 +548,11 @@ void scanFour(VerletList& list, double const* x, double const* radius, NearestIm
     for (std::int32_t k0 = kBegin; k0 < kEnd; k0 += 4) {
         int const left = kEnd - k0;
         int const valid = left >= 4 ? 0xf : (1 << left) - 1;
-        __m128i const validWords = _mm_cmpgt_epi32(_mm_set1_epi32(left), iota);
+        auto const validLanes = GatherOps::first(left);
         __m128i const slot = _mm_add_epi32(_mm_set1_epi32(k0), iota);
         // Lanes past the end: grain 0 (valid addresses for the gathers), masked out below.
-        __m128i const j = _mm_maskload_epi32(partners + k0, validWords);
-        __m128i const i = _mm_maskload_epi32(rowOf + k0, validWords);
+        __m128i const j = GatherOps::indices(partners + k0, validLanes);
+        __m128i const i = GatherOps::indices(rowOf + k0, validLanes);
         __m128i const i3 = _mm_add_epi32(i, _mm_add_epi32(i, i)), j3 = _mm_add_epi32(j, _mm_add_epi32(j, j));
         __m256d const dx = nearest(_mm256_sub_pd(gather(x, i3), gather(x, j3)), halfX, minusHalfX, periodX);
         __m256d const dy =
@@ -572,7 +571,7 @@ void scanFour(VerletList& list, double const* x, double const* radius, NearestIm
             flags = _mm256_permute2x128_si256(s01, s23, 0x31);
         } else {
             __m128i const flagAt = _mm_add_epi32(_mm_mullo_epi32(slot, _mm_set1_epi32(wordsPerState)), _mm_set1_epi32(flagWord));
-            flags = _mm256_mask_i32gather_epi64(noFlags, words, flagAt, _mm256_cvtepi32_epi64(validWords), 8);
+            flags = _mm256_mask_i32gather_epi64(noFlags, words, flagAt, _mm256_castpd_si256(validLanes.doubles), 8);
         }
         auto const any = [flags, noFlags](long long bits) {
             return ~_mm256_movemask_pd(_mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(flags, _mm256_set1_epi64x(bits)), noFlags))) & 0xf;
