@@ -10,6 +10,7 @@ add_library(dem_caseio
   src/DictionaryWriter.cpp
   src/EditDistance.cpp
   src/GuardedMain.cpp
+  src/InputFile.cpp
   src/Lexer.cpp
   src/NumberText.cpp
   src/Range.cpp

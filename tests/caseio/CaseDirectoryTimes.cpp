@@ -111,7 +111,7 @@ TEST(CaseDirectory, ReadsDictionariesWithCaseRelativeNames)
     EXPECT_EQ(errorOf([&] { control.scalar("deltaT"); }),
               "system/controlDict:2: expected a number for 'deltaT', found 'abc'");
     EXPECT_EQ(scene.constantDict("gravity").scalar("inclination", Range::closedOpen(0, 90)), 25.0);
-    EXPECT_EQ(errorOf([&] { scene.constantDict("domain"); }).rfind("constant/domain: cannot open file", 0),
+    EXPECT_EQ(errorOf([&] { scene.constantDict("domain"); }).rfind("constant/domain: cannot read file", 0),
               0u);
 }
 

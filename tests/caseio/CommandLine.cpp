@@ -9,7 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
+#include <filesystem>
 #include <sstream>
+#include <system_error>
 
 namespace dem::caseio {
 namespace {
@@ -169,8 +172,28 @@ TEST(GuardedMain, OtherExceptionsAreFatalWithStatusTwo)
         throw std::runtime_error("time step too large:\nparticles overlap");
     }, errors);
     EXPECT_EQ(status, 2);
-    EXPECT_EQ(errors.str(), "wetFlowSolver: fatal: time step too large: particles overlap\n");
+    EXPECT_EQ(errors.str(), "wetFlowSolver: fatal: internal error: time step too large: particles overlap\n");
     EXPECT_EQ(guardedMain("x", []() -> int { throw 42; }, errors), 2);
+}
+
+TEST(GuardedMain, TheEnvironmentsRefusalsAreTheUsersToFixWithStatusOne)
+{
+    std::ostringstream errors;
+    int const status = guardedMain("wetFlowSolver", []() -> int {
+        throw std::filesystem::filesystem_error("cannot create directories", "case/postProcessing/energy",
+                                                std::make_error_code(std::errc::not_a_directory));
+    }, errors);
+    EXPECT_EQ(status, 1);
+    EXPECT_EQ(errors.str(), "wetFlowSolver: error: case/postProcessing/energy: Not a directory (cannot create directories)\n");
+    std::ostringstream full;
+    EXPECT_EQ(guardedMain("x", []() -> int {
+        throw std::system_error(ENOSPC, std::generic_category(), "cannot write 'case/0.1/particles.vtp'");
+    }, full), 1);
+    EXPECT_NE(full.str().find("x: error: cannot write 'case/0.1/particles.vtp'"), std::string::npos) << full.str();
+    // A bug's errno (an invalid argument) stays a bug.
+    std::ostringstream bug;
+    EXPECT_EQ(guardedMain("x", []() -> int { throw std::system_error(EINVAL, std::generic_category(), "x"); }, bug), 2);
+    EXPECT_NE(bug.str().find("internal error"), std::string::npos);
 }
 
 }  // namespace

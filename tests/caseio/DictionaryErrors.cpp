@@ -214,8 +214,8 @@ TEST(DictionaryFileErrors, MissingFile)
         FAIL() << "reading a missing file succeeded";
     } catch (InputError const& e) {
         std::string const message = e.what();
-        EXPECT_EQ(message.rfind("constant/gravity: cannot open file", 0), 0u) << message;
-        EXPECT_NE(message.find("No such file or directory"), std::string::npos) << message;
+        EXPECT_EQ(message.rfind("constant/gravity: cannot read file (no such file)", 0), 0u) << message;
+        EXPECT_NE(message.find("no such file"), std::string::npos) << message;
     }
 }
 
@@ -228,8 +228,8 @@ TEST(DictionaryFileErrors, FolderInsteadOfFile)
         FAIL() << "reading a folder succeeded";
     } catch (InputError const& e) {
         std::string const message = e.what();
-        EXPECT_EQ(message.rfind("system/controlDict: cannot open file", 0), 0u) << message;
-        EXPECT_NE(message.find("it is a directory"), std::string::npos) << message;
+        EXPECT_EQ(message.rfind("system/controlDict: cannot read file (it is a folder)", 0), 0u) << message;
+        EXPECT_NE(message.find("it is a folder"), std::string::npos) << message;
     }
 }
 

@@ -4,7 +4,7 @@
 // crash, and leave every file of the case as it was. etc/robustness/runCorpus runs the same
 // corpus against another build (AddressSanitizer) from the command line.
 
-#include "../applications/ApplicationTestSupport.hpp"
+#include "RobustnessSupport.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -17,7 +17,9 @@
 namespace {
 
 namespace fs = std::filesystem;
+using dem::test::Outcome;
 using dem::test::readText;
+using dem::test::snapshot;
 using dem::test::TemporaryCase;
 using dem::test::writeText;
 
@@ -123,33 +125,6 @@ void apply(fs::path const& root, Edit const& e) {
     }
 }
 
-/// Every path under the case with a hash of its contents ("dir" for folders).
-std::map<std::string, std::string> snapshot(fs::path const& root) {
-    std::map<std::string, std::string> state;
-    for (auto const& e : fs::recursive_directory_iterator(root)) {
-        std::string const rel = fs::relative(e.path(), root).string();
-        state[rel] = e.is_directory() ? "dir" : std::to_string(readText(e.path()).size()) + ":" +
-                                                   std::to_string(std::hash<std::string>()(readText(e.path())));
-    }
-    return state;
-}
-
-struct Outcome {
-    int status;
-    std::string out, err;
-};
-
-Outcome run(std::string const& application, fs::path const& root) {
-    fs::path const out = root.string() + ".out", err = root.string() + ".err";
-    std::string const command = "OMP_NUM_THREADS=1 " + std::string(DEM_BIN_DIR) + "/" + application + " -case '" +
-                                root.string() + "' > '" + out.string() + "' 2> '" + err.string() + "'";
-    int const raw = std::system(command.c_str());
-    Outcome o{WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw), readText(out), readText(err)};
-    fs::remove(out);
-    fs::remove(err);
-    return o;
-}
-
 class BadInputCorpus : public ::testing::TestWithParam<Entry> {};
 
 TEST_P(BadInputCorpus, OneLineNamingTheFileExitOneCaseUntouched) {
@@ -162,7 +137,7 @@ TEST_P(BadInputCorpus, OneLineNamingTheFileExitOneCaseUntouched) {
     for (auto const& e : entry.edits) ASSERT_NO_THROW(apply(c.path(), e));
     auto const before = snapshot(c.path());
 
-    Outcome const o = run(entry.application, c.path());
+    Outcome const o = dem::test::runOnCase(entry.application, c.path());
     EXPECT_EQ(o.status, 1) << o.err << o.out;
     EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
     EXPECT_TRUE(!o.err.empty() && o.err.back() == '\n') << o.err;

@@ -17,6 +17,7 @@
 #include <limits>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace dem::app {
 
@@ -58,6 +59,14 @@ GlueSettings readGlueSettings(caseio::CaseDirectory const& run, std::ostream& lo
     s.deltaT = d.scalarOr("deltaT", 1.2e-7, Range::positive());
     s.checkInterval = d.scalarOr("checkInterval", 1e-4, Range::positive());
     s.seamTolerance = d.scalarOr("seamTolerance", 0.01, Range::positive());
+    if (s.minSettlingTime > s.maxSettlingTime) {
+        throw d.errorAt("minSettlingTime", "'minSettlingTime' " + d.valueText("minSettlingTime") + " s is longer than maxSettlingTime " +
+                                               std::to_string(s.maxSettlingTime) + " s: the settling could never stop");
+    }
+    if (s.deltaT > s.maxSettlingTime) {
+        throw d.errorAt("deltaT", "'deltaT' " + d.valueText("deltaT") + " s is longer than maxSettlingTime " +
+                                      std::to_string(s.maxSettlingTime) + " s: the settling would not make one step");
+    }
     d.warnUnknown(log);
     return s;
 }
@@ -115,7 +124,23 @@ int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostrea
     setup::Random random(s.seed);
     GrainId firstId = 0;
     for (auto gid : sample.id) firstId = std::max(firstId, gid + 1);
-    auto const base = setup::roughBase(box.periodX, box.periodY, s.baseDiameter, s.baseSpacing, s.baseJitter, random, firstId);
+    if (!(box.periodX > 0.0) || !(box.periodY > 0.0) || !std::isfinite(box.periodX * box.periodY)) {
+        std::ostringstream m;
+        m << "constant/packing/packingReport: boxMin and boxMax span " << box.periodX << " x " << box.periodY
+          << " m across; the base needs a box with sides > 0; run packGenerator again";
+        throw InputError(m.str());
+    }
+    auto const base = [&] {
+        try {
+            return setup::roughBase(box.periodX, box.periodY, s.baseDiameter, s.baseSpacing, s.baseJitter, random, firstId);
+        } catch (std::invalid_argument const&) {
+            std::ostringstream m;
+            m << "system/baseGlueDict: a row of base grains of baseDiameter " << s.baseDiameter << " m (spacing "
+              << s.baseSpacing << ") does not fit the packing's period " << box.periodX << " x " << box.periodY
+              << " m (constant/packing/packingReport); lower baseDiameter or make a wider packing";
+            throw InputError(m.str());
+        }
+    }();
     double const hole = setup::widestHole(base, box.periodX, box.periodY);
     char line[512];
     std::snprintf(line, sizeof line,
@@ -164,6 +189,8 @@ int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostrea
     rc.energyEvery = std::max<Index>(1, std::llround(s.checkInterval / s.deltaT));
     rc.skin = 0.1 * dMin;
     rc.progressSeconds = options.quiet ? 1e300 : 5.0;
+    rc.settingsFile = "system/baseGlueDict";
+    rc.limitsAreKeywords = false;
     Index const minSteps = std::llround(s.minSettlingTime / s.deltaT);
 
     bool settled = false;

@@ -88,6 +88,10 @@ ControlSettings readControl(caseio::CaseDirectory const& run, std::ostream& log)
     c.startTime = d.scalarOr("startTime", 0.0, Range::nonNegative());
     c.endTime = d.scalar("endTime", Range::nonNegative());
     c.deltaT = d.scalar("deltaT", Range::positive());
+    if (c.deltaT > c.endTime) {
+        throw d.errorAt("deltaT", "'deltaT' " + d.valueText("deltaT") + " s is longer than endTime " + d.valueText("endTime") +
+                                      " s: the run would not make one step");
+    }
     c.writeControl = d.choiceOr("writeControl", "runTime", {"runTime", "timeStep"});
     c.writeInterval = d.scalar("writeInterval", Range::positive());
     if (c.writeControl == "timeStep" && c.writeInterval != std::floor(c.writeInterval)) {

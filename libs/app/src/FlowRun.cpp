@@ -172,6 +172,38 @@ void checkInitialOverlaps(ParticleArrays const& p, Box const& box, double limit,
     }
 }
 
+/// The start's masses and speeds, checked before anything is written: a grain whose mass is
+/// not a finite positive number, or that would cross more than the smallest radius in one step
+/// (it would pass through grains before any contact could be seen; the run's own speed check,
+/// maxStepTravel, is far stricter), is bad input of the time folder.
+void checkInitialState(ParticleArrays const& p, ControlSettings const& control, GranularProperties const& granular,
+                       std::string const& folder) {
+    double const minRadius = p.radius.minCoeff();
+    for (Index i = 0; i < p.size(); ++i) {
+        auto const id = p.id[static_cast<std::size_t>(i)];
+        if (!(p.mass[i] > 0.0) || !std::isfinite(p.mass[i]) || !std::isfinite(1.0 / p.mass[i])) {
+            std::ostringstream s;
+            s << folder << "/particles.vtp: grain " << id << " of radius " << p.radius[i] << " m has a mass of " << p.mass[i]
+              << " kg with rho " << granular.density
+              << " (constant/granularProperties), which is not a usable number; check the units";
+            throw InputError(s.str());
+        }
+        if (p.fixed[static_cast<std::size_t>(i)] != 0) continue;
+        double const travel = p.velocity.col(i).norm() * control.deltaT / minRadius;
+        double const spin = p.angularVelocity.col(i).norm() * p.radius[i] * control.deltaT / minRadius;
+        if (travel > 1.0 || spin > 1.0) {
+            bool const moves = travel >= spin;
+            std::ostringstream s;
+            s.precision(3);
+            s << folder << "/particles.vtp: grain " << id << (moves ? " moves at " : " spins at ")
+              << (moves ? p.velocity.col(i).norm() : p.angularVelocity.col(i).norm()) << (moves ? " m/s" : " rad/s") << ", "
+              << std::max(travel, spin) << " of the smallest radius per step with deltaT " << control.deltaT
+              << " s (system/controlDict): more than one radius a step, it would pass through grains unseen; check the units";
+            throw InputError(s.str());
+        }
+    }
+}
+
 }  // namespace
 
 int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, FlowRunOptions const& options) {
@@ -225,6 +257,7 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
     }
 
     checkInitialOverlaps(p, box, control.maxOverlap, start.name);
+    checkInitialState(p, control, granular, start.name);
     if (options.perturb > 0) perturbVelocities(p, options.perturb, log);
 
     // The clock: keep the origin of the uninterrupted run unless dt was changed since.
@@ -238,6 +271,25 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
         std::ostringstream s;
         s << "system/controlDict: endTime " << control.endTime << " is before the start time " << start.name;
         throw InputError(s.str());
+    }
+
+    double const steps = (control.endTime - t0) / dt;
+    if (control.endTime > t0 && std::llround(steps) == 0) {
+        std::ostringstream s;
+        s << "system/controlDict: endTime " << control.endTime << " is less than half a step (deltaT " << dt
+          << " s) after the start time " << start.name << ": the run would not make one step";
+        throw InputError(s.str());
+    }
+    if (steps > 1e13) {
+        std::ostringstream s;
+        s << "system/controlDict: endTime " << control.endTime << " with deltaT " << dt << " s is " << steps
+          << " steps from the start time " << start.name << " (at most 1e13): check deltaT's units";
+        throw InputError(s.str());
+    }
+
+    if (auto const inTheWay = run.filesNamedLikeTimes(t0, control.endTime + dt); !inTheWay.empty()) {
+        throw InputError((run.root() / inTheWay.front()).string() +
+                         ": a file named like a time folder that this run would write; move it away (nothing was written)");
     }
 
     solver::RunControl rc;

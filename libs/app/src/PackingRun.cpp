@@ -169,6 +169,8 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     rc.skin = 0.1 * s.dMin;
     rc.progressSeconds = options.quiet ? 1e300 : 5.0;
     rc.maxEnergyGain = 0.0;  // the moving walls do work that the energy check does not count
+    rc.settingsFile = "system/packGeneratorDict";
+    rc.limitsAreKeywords = false;
 
     granular.friction = s.compactionFriction;  // the friction used while compacting
     CapillaryProperties const dry;              // compaction is dry (no gravity, no bridges)

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <ostream>
+#include <sstream>
 
 namespace dem::app {
 
@@ -37,6 +38,34 @@ solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::o
     if (p.empty()) throw caseio::InputError(folder.name + "/particles.vtp: holds no grains");
     if (p.mobileCount() == 0) throw caseio::InputError(folder.name + "/particles.vtp: every grain is fixed; nothing can flow");
 
+    // Finite but absurd (the file format holds any double; a run cannot): a coordinate so far out
+    // that its last digit is coarser than the grains' overlaps, radii spanning more decades than
+    // any sample does (the cell list's cells follow the largest grain).
+    {
+        constexpr double farthest = 1e6, widestSpan = 1e6;
+        Eigen::Index largest = 0, smallest = 0;
+        p.radius.maxCoeff(&largest);
+        p.radius.minCoeff(&smallest);
+        auto const grain = [&](Index i) { return "grain " + std::to_string(p.id[static_cast<std::size_t>(i)]); };
+        if (p.radius[largest] > widestSpan * p.radius[smallest]) {
+            std::ostringstream s;
+            s << folder.name << "/particles.vtp: the radius of " << grain(largest) << " (" << p.radius[largest]
+              << " m) is more than " << widestSpan << " times that of " << grain(smallest) << " (" << p.radius[smallest]
+              << " m): no sample spans that many decades; check the units";
+            throw caseio::InputError(s.str());
+        }
+        double const reach = farthest * 2.0 * p.radius[largest];
+        for (Index i = 0; i < p.size(); ++i) {
+            if (double const far = p.position.col(i).cwiseAbs().maxCoeff(); far > reach) {
+                std::ostringstream s;
+                s << folder.name << "/particles.vtp: the position of " << grain(i) << " has a coordinate of " << far
+                  << " m, beyond " << farthest << " largest diameters (" << reach
+                  << " m) from the origin: too far to resolve the grains' overlaps; check the units";
+                throw caseio::InputError(s.str());
+            }
+        }
+    }
+
     // Fixed grains never move: a velocity in the file is ignored, and said so.
     Index movingFixed = 0;
     for (Index i = 0; i < p.size(); ++i) {
@@ -62,6 +91,18 @@ solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::o
                     throw caseio::InputError(folder.name + "/contacts.vtp: pair " + std::to_string(k) + " names grain " +
                                              std::to_string(gid) + ", which is not in particles.vtp");
                 }
+            }
+            // A spring is the tangential displacement stored while a contact sticks: the Coulomb
+            // cap keeps it far below the grains' size, so one longer than both diameters is not a
+            // state any run wrote (its force would overflow at the first step).
+            double const span = 2.0 * (p.radius[p.find(ids[0])] + p.radius[p.find(ids[1])]);
+            double const spring = scene.history.tangentialSpring.col(k).norm();
+            if (!(spring <= span)) {
+                std::ostringstream s;
+                s << folder.name << "/contacts.vtp: tangentialSpring of the contact between grains " << ids[0] << " and "
+                  << ids[1] << " is " << spring << " m long, more than the two diameters (" << span
+                  << " m): no contact sticks that far; check the file";
+                throw caseio::InputError(s.str());
             }
         }
     } else if (scene.hasForces) {

@@ -26,6 +26,15 @@ std::string asWritten(std::string name)
     return name;
 }
 
+/// Boost's message with every option as the user writes it: "'--perturb'" becomes "'-perturb'".
+std::string optionsAsWritten(std::string message)
+{
+    for (std::size_t at = message.find("'--"); at != std::string::npos; at = message.find("'--", at + 2)) {
+        message.erase(at + 1, 1);
+    }
+    return message;
+}
+
 std::vector<po::options_description const*> sections(po::options_description const& common,
                                                       po::options_description const& own)
 {
@@ -102,9 +111,9 @@ bool CommandLine::parse(int argc, char const* const* argv, std::ostream& out)
         throw InputError("option '" + asWritten(e.get_option_name()) + "' is given twice" +
                          seeHelp);
     } catch (po::error_with_option_name const& e) {
-        throw InputError("option '" + asWritten(e.get_option_name()) + "': " + e.what() + seeHelp);
+        throw InputError("option '" + asWritten(e.get_option_name()) + "': " + optionsAsWritten(e.what()) + seeHelp);
     } catch (po::error const& e) {
-        throw InputError(std::string(e.what()) + seeHelp);
+        throw InputError(optionsAsWritten(e.what()) + seeHelp);
     }
     return true;
 }

@@ -1,4 +1,5 @@
 #include "dem/caseio/AtomicFile.hpp"
+#include "dem/caseio/InputError.hpp"
 
 #include "FileSync.hpp"
 #include "TemporaryName.hpp"
@@ -105,7 +106,12 @@ void AtomicDirectory::commit()
     syncTree(staging_);
 
     std::error_code ec;
-    bool const replacing = fs::exists(fs::symlink_status(final_, ec));
+    auto const existing = fs::symlink_status(final_, ec);
+    bool const replacing = fs::exists(existing);
+    // A folder is replaced whole; anything else of that name is the user's, and stays.
+    if (replacing && !fs::is_directory(existing)) {
+        throw InputError(final_.string() + ": a file of that name is in the way of the folder to be written; move it away");
+    }
     if (!replacing) {
         if (::rename(staging_.c_str(), final_.c_str()) != 0) {
             throw renameError(errno, staging_, final_);

@@ -79,7 +79,27 @@ std::vector<TimeFolder> CaseDirectory::times() const
     std::sort(folders.begin(), folders.end(), [](TimeFolder const& a, TimeFolder const& b) {
         return a.value != b.value ? a.value < b.value : a.name < b.name;
     });
+    for (std::size_t k = 1; k < folders.size(); ++k) {
+        if (folders[k].value == folders[k - 1].value) {
+            throw InputError(root_.string() + ": the time folders '" + folders[k - 1].name + "' and '" + folders[k].name +
+                             "' name the same time; remove or rename one of them");
+        }
+    }
     return folders;
+}
+
+std::vector<std::string> CaseDirectory::filesNamedLikeTimes(double from, double to) const
+{
+    std::vector<std::string> names;
+    for (fs::directory_entry const& entry : fs::directory_iterator(root_)) {
+        std::string const name = entry.path().filename().string();
+        if (name.empty() || name.front() == '.') continue;
+        std::error_code ec;
+        if (entry.is_directory(ec)) continue;
+        if (std::optional<double> const t = parseTimeName(name); t && *t >= from && *t <= to) names.push_back(name);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
 }
 
 std::optional<TimeFolder> CaseDirectory::latestTime() const

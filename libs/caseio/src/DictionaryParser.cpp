@@ -2,13 +2,10 @@
 // turns the lexer's tokens into entries, with a located message for every malformed construct.
 
 #include "dem/caseio/Dictionary.hpp"
+#include "dem/caseio/InputFile.hpp"
 
 #include "Lexer.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 
 namespace dem::caseio {
@@ -225,28 +222,8 @@ Dictionary Dictionary::read(std::filesystem::path const& file, std::string displ
     if (displayName.empty()) {
         displayName = file.string();
     }
-    std::string const where =
-        displayName == file.string() ? std::string() : " '" + file.string() + "'";
-    std::error_code ec;
-    if (std::filesystem::is_directory(file, ec)) {
-        throw InputError(displayName + ": cannot open file" + where + ": it is a directory");
-    }
     // A dictionary is a few kilobytes; anything this big is the wrong file.
-    constexpr std::uintmax_t maxBytes = 64u << 20;
-    std::uintmax_t const bytes = std::filesystem::file_size(file, ec);
-    if (!ec && bytes > maxBytes) {
-        throw InputError(displayName + ": file of " + std::to_string(bytes) +
-                         " bytes is too large to be a dictionary");
-    }
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        throw InputError(displayName + ": cannot open file" + where + ": " +
-                         std::strerror(errno));
-    }
-    std::string const text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) {
-        throw InputError(displayName + ": cannot read file" + where + ": " + std::strerror(errno));
-    }
+    std::string const text = readInputFile(file, displayName, 64u << 20, "a dictionary");
     return parse(text, std::move(displayName));
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -120,6 +121,12 @@ BagnoldFit fitBagnold(std::vector<double> const& z, std::vector<double> const& v
     if (z.size() != v.size()) throw std::invalid_argument("the Bagnold fit needs as many heights as velocities");
     if (!(flowHeight > 0) || !std::isfinite(flowHeight)) throw std::invalid_argument("the flow height must be > 0");
     if (!(exclusion >= 0) || !std::isfinite(exclusion)) throw std::invalid_argument("the exclusion must be >= 0");
+    if (flowHeight <= 2.0 * exclusion) {
+        std::ostringstream m;
+        m << "the flow is " << flowHeight << " <d> high: an exclusion of " << exclusion
+          << " <d> at the base and at the surface leaves nothing to fit (a smaller exclusion, or a deeper flow)";
+        throw std::invalid_argument(m.str());
+    }
     BagnoldFit fit;
     fit.flowHeight = flowHeight;
     fit.exclusion = exclusion;
@@ -138,9 +145,10 @@ BagnoldFit fitBagnold(std::vector<double> const& z, std::vector<double> const& v
     }
     fit.points = static_cast<int>(p.v.size());
     if (fit.points < 4) {
-        throw std::invalid_argument("the Bagnold fit needs 4 points or more between " + std::to_string(exclusion) +
-                                    " and " + std::to_string(flowHeight - exclusion) + " above the base; found " +
-                                    std::to_string(fit.points) + " (more layers, or a smaller exclusion)");
+        std::ostringstream m;
+        m << "the Bagnold fit needs 4 points or more between " << exclusion << " and " << flowHeight - exclusion
+          << " <d> above the base; found " << fit.points << " (more layers, or a smaller exclusion)";
+        throw std::invalid_argument(m.str());
     }
     auto const n = static_cast<double>(fit.points);
 

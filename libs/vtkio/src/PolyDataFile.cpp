@@ -3,6 +3,7 @@
 #include "NumericArrays.hpp"
 
 #include "dem/caseio/AtomicFile.hpp"
+#include "dem/caseio/InputFile.hpp"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -20,8 +21,6 @@
 #include <array>
 #include <cctype>
 #include <cstdint>
-#include <iterator>
-#include <fstream>
 #include <new>
 #include <regex>
 #include <stdexcept>
@@ -175,22 +174,37 @@ void writePolyData(std::filesystem::path const& file, vtkPolyData* poly, FrameIn
 
 namespace {
 
-/// The dataset type named by the `<VTKFile type="...">` near the start of a file, or "" if the
-/// first few kilobytes have no such tag (not VTK XML). Also fails for a missing or empty file.
-std::string vtkFileType(std::filesystem::path const& file) {
-    std::error_code error;
-    auto const status = std::filesystem::status(file, error);
-    if (!std::filesystem::exists(status)) fail(file, "cannot read file (no such file)");
-    if (std::filesystem::is_directory(status)) fail(file, "cannot read file (it is a folder)");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) fail(file, "cannot read file (cannot open it)");
-    std::string head(4096, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(in.gcount()));
-    if (head.empty()) fail(file, "cannot read file (it is empty)");
+/// The dataset type named by the `<VTKFile type="...">` near the start of a file's text, or "" if
+/// its first few kilobytes have no such tag (not VTK XML).
+std::string vtkFileType(std::string_view text) {
+    std::string const head(text.substr(0, 4096));
     static std::regex const tag(R"(<VTKFile[^>]*\stype\s*=\s*["']([A-Za-z]+)["'])");
     std::smatch match;
     return std::regex_search(head, match, tag) ? match[1].str() : std::string();
+}
+
+/// The text with an empty `<PointData></PointData>` and `<CellData></CellData>` in every
+/// `<Piece>` that has none. Both are optional in VTK XML, but VTK 9.1 dereferences a missing
+/// PointData element while it composes the message for a bad value in another block (a SIGSEGV
+/// on a hand-written contacts.vtp with only CellData). Appended data is untouched: its offsets
+/// count from its own start.
+std::string withAttributeBlocks(std::string text) {
+    std::size_t const appended = std::min(text.find("<AppendedData"), text.size());
+    for (std::size_t at = text.find("<Piece"); at < appended; at = text.find("<Piece", at + 1)) {
+        std::size_t const tagEnd = text.find('>', at);
+        if (tagEnd == std::string::npos || tagEnd >= appended) break;
+        if (text[tagEnd - 1] == '/') continue;  // an empty <Piece/>: nothing to read in it
+        std::size_t const pieceEnd = std::min(text.find("</Piece>", tagEnd), appended);
+        std::string_view const piece = std::string_view(text).substr(tagEnd, pieceEnd - tagEnd);
+        std::string missing;
+        for (char const* block : {"PointData", "CellData"}) {
+            if (piece.find(std::string("<") + block) == std::string_view::npos) {
+                missing += std::string("<") + block + "></" + block + ">";
+            }
+        }
+        text.insert(tagEnd + 1, missing);
+    }
+    return text;
 }
 
 /// Checks the size headers of raw appended data against the file, before VTK allocates what they
@@ -225,17 +239,6 @@ void checkArrayTypes(std::filesystem::path const& file, std::string_view head) {
                            type[1].str() + "'");
         }
     }
-}
-
-void checkAppendedSizes(std::filesystem::path const& file, std::string const& text);
-
-/// The checks VTK does not do before it trusts a file (checkArrayTypes, checkAppendedSizes).
-void checkBeforeVtk(std::filesystem::path const& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::string const text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::size_t const appended = text.find("<AppendedData");
-    checkArrayTypes(file, std::string_view(text).substr(0, appended));
-    checkAppendedSizes(file, text);
 }
 
 void checkAppendedSizes(std::filesystem::path const& file, std::string const& text) {
@@ -286,11 +289,16 @@ void checkAppendedSizes(std::filesystem::path const& file, std::string const& te
 }  // namespace
 
 vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
-    std::string const type = vtkFileType(file);
+    // Read once, checked and parsed from memory: what VTK parses is what was checked.
+    std::string text = caseio::readInputFile(file, file.string(), caseio::largestInputFile, "a VTK file");
+    if (text.empty()) fail(file, "cannot read file (it is empty)");
+    std::string const type = vtkFileType(text);
     if (!type.empty() && type != "PolyData") {
         fail(file, "cannot read file (it is VTK XML " + type + ", expected PolyData)");
     }
-    checkBeforeVtk(file);
+    checkArrayTypes(file, std::string_view(text).substr(0, text.find("<AppendedData")));
+    checkAppendedSizes(file, text);
+    text = withAttributeBlocks(std::move(text));
     silenceVtkConsole();
     VtkDiagnostics diagnostics;
     auto command = observerOf(diagnostics);
@@ -299,7 +307,8 @@ vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
     observe(reader->GetExecutive(), command.Get());
     reader->SetParserErrorObserver(command);
     reader->SetReaderErrorObserver(command);
-    reader->SetFileName(file.c_str());
+    reader->ReadFromInputStringOn();
+    reader->SetInputString(text);
     try {
         reader->Update();
     } catch (std::bad_alloc const&) {

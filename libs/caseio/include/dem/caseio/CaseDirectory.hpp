@@ -35,8 +35,14 @@ public:
 
     /// Every folder whose whole name is a time ("0", "0.01", "1e-05"), sorted by value (0, 0.5,
     /// 1, 10; not as text). Hidden folders (temporaries of atomic writes) and other names
-    /// ("constant", "0.orig") are ignored.
+    /// ("constant", "0.orig") are ignored. InputError if two folders name the same time
+    /// ("1e-06" and "0.000001").
     std::vector<TimeFolder> times() const;
+
+    /// The names of the entries in the case folder that are not folders (files, links to files)
+    /// but are named like a time between `from` and `to`: a run writing those times would find
+    /// them in its way.
+    std::vector<std::string> filesNamedLikeTimes(double from, double to) const;
 
     /// The last of times(), or nullopt if there are none.
     std::optional<TimeFolder> latestTime() const;

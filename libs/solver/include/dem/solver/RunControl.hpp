@@ -4,6 +4,8 @@
 #include "dem/core/ParticleArrays.hpp"
 #include "dem/integrate/VelocityVerlet.hpp"
 
+#include <string>
+
 namespace dem::solver {
 
 /// How a run proceeds (system/controlDict, converted to steps by the application).
@@ -24,6 +26,10 @@ struct RunControl {
     double maxStepTravel = 0.02;     ///< largest allowed |v| dt over the smallest radius
     double maxEnergyGain = 2.0;      ///< largest kinetic energy created beyond gravity's work, in N <m> g <d>/2 (0: off)
     Index checkEvery = 100;          ///< steps between the finiteness and speed checks
+    /// For the failure messages: the dictionary that sets deltaT, and whether the three limits
+    /// above are its keywords (wetFlowSolver's controlDict) or fixed by the application.
+    std::string settingsFile = "system/controlDict";
+    bool limitsAreKeywords = true;
 };
 
 }  // namespace dem::solver

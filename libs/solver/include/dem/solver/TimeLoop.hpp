@@ -265,7 +265,8 @@ public:
             advanceOne(writeNow ? &record : nullptr, writeNow || energyNow || progressNow || next == control_.endStep);
             if (writeNow) {
                 timed(observePhase, [&] {
-                    checkState();  // never write a broken state
+                    checkState();   // never write a broken state,
+                    checkEnergy();  // nor one that a runaway reached between two scheduled checks
                     ContactArrays const contacts = neighbour::activePairs(list_, scene_.particles, &record);
                     observers.write(Frame{scene_.particles, contactForce_, contacts, scene_.box, time(), scene_.step,
                                           scene_.originTime, scene_.originStep});
@@ -444,10 +445,17 @@ private:
         s.precision(3);
         s << "numerical failure " << where() << ": grains " << p.id[static_cast<std::size_t>(stats_.overlapI)] << " and "
           << p.id[static_cast<std::size_t>(stats_.overlapJ)] << " overlap by " << stats_.largestOverlapRatio
-          << " of the smaller radius (limit maxOverlap " << control_.maxOverlapRatio
+          << " of the smaller radius (" << limitText("maxOverlap", control_.maxOverlapRatio)
           << "). The contacts are too soft for the impact speeds or deltaT is beyond the stability limit:"
-             " reduce deltaT in system/controlDict, or check kn and the initial overlaps";
+             " reduce deltaT in " << control_.settingsFile << ", or check kn and the initial overlaps";
         throw NumericalFailure(s.str());
+    }
+
+    /// "limit maxOverlap 0.05" where the limit is a keyword of the settings, else "limit 0.05".
+    std::string limitText(char const* keyword, double value) const {
+        std::ostringstream s;
+        s << "limit " << (control_.limitsAreKeywords ? std::string(keyword) + " " : std::string()) << value;
+        return s.str();
     }
 
     void checkState() const {
@@ -459,7 +467,7 @@ private:
                 std::ostringstream s;
                 s << "numerical failure " << where() << ": grain " << p.id[static_cast<std::size_t>(i)]
                   << " has a non-finite position or velocity (NaN or inf). The time step is beyond the stability"
-                     " limit or a parameter is extreme: reduce deltaT in system/controlDict";
+                     " limit or a parameter is extreme: reduce deltaT in " << control_.settingsFile;
                 throw NumericalFailure(s.str());
             }
             double const speed = p.velocity.col(i).norm();
@@ -473,8 +481,9 @@ private:
             std::ostringstream s;
             s.precision(3);
             s << "numerical failure " << where() << ": grain " << p.id[static_cast<std::size_t>(fastestGrain)]
-              << " runs away at " << fastest << " m/s, " << travel << " of the smallest radius per step (limit maxStepTravel "
-              << control_.maxStepTravel << "). Energy is being created: reduce deltaT in system/controlDict";
+              << " runs away at " << fastest << " m/s, " << travel << " of the smallest radius per step ("
+              << limitText("maxStepTravel", control_.maxStepTravel) << "). Energy is being created: reduce deltaT in "
+              << control_.settingsFile;
             throw NumericalFailure(s.str());
         }
     }
@@ -505,8 +514,9 @@ private:
             std::ostringstream s;
             s.precision(3);
             s << "numerical failure " << where() << ": runaway energy: " << created
-              << " N <m> g <d>/2 of kinetic energy created beyond the work of gravity (limit maxEnergyGain "
-              << control_.maxEnergyGain << "). The integration is unstable: reduce deltaT in system/controlDict";
+              << " N <m> g <d>/2 of kinetic energy created beyond the work of gravity ("
+              << limitText("maxEnergyGain", control_.maxEnergyGain) << "). The integration is unstable: reduce deltaT in "
+              << control_.settingsFile;
             throw NumericalFailure(s.str());
         }
     }
