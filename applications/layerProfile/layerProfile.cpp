@@ -238,7 +238,11 @@ int run(int argc, char* argv[]) {
     }
     std::optional<post::PlainTable> energy;
     fs::path const energyFile = run.root() / "postProcessing" / "energy" / "energy.dat";
-    if (series && fs::exists(energyFile)) energy = post::readPlainTable(energyFile, "postProcessing/energy/energy.dat");
+    if (series && fs::exists(energyFile)) {
+        energy = post::readPlainTable(energyFile, "postProcessing/energy/energy.dat");
+        energy->requireFinite("time");
+        energy->requireNonDecreasing("time");
+    }
 
     std::vector<post::FrameProfile> frames;
     for (auto const& t : times) {

@@ -20,6 +20,7 @@
 #include "dem/vtkio/ParticleFile.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -153,17 +154,29 @@ int run(int argc, char* argv[]) {
     if (!(g > 0)) throw InputError("constant/gravity: 'g' must be > 0 for steadyState (tau = sqrt(<d> / g))");
     fs::path const energyFile = run.root() / "postProcessing" / "energy" / "energy.dat";
     if (!fs::exists(energyFile)) throw InputError("postProcessing/energy/energy.dat: missing (run wetFlowSolver first)");
-    auto const ke = column(post::readPlainTable(energyFile, "postProcessing/energy/energy.dat"), "normalizedKE");
+    auto const energy = post::readPlainTable(energyFile, "postProcessing/energy/energy.dat");
+    energy.requireFinite("time");
+    energy.requireFinite("normalizedKE");
+    energy.requireNonDecreasing("time");
+    auto const ke = column(energy, "normalizedKE");
     if (ke.time.empty()) throw InputError("postProcessing/energy/energy.dat: no rows");
     fs::path const boundaryFile = run.root() / "postProcessing" / "layerProfile" / "timeSeries" / "boundary.dat";
     Series boundary;
     if (fs::exists(boundaryFile)) {
-        boundary = column(post::readPlainTable(boundaryFile, "postProcessing/layerProfile/timeSeries/boundary.dat"),
-                          "boundaryHeightByD");
+        auto const table = post::readPlainTable(boundaryFile, "postProcessing/layerProfile/timeSeries/boundary.dat");
+        table.requireFinite("time");
+        table.requireNonDecreasing("time");
+        boundary = column(table, "boundaryHeightByD");
     }
     double const tau = std::sqrt(meanDiameter(run) / g);
     auto settings = dict.settings;
     settings.windowLength = dict.windowByTau * tau;
+    if (double const windows = (ke.time.back() - ke.time.front()) / settings.windowLength; windows > 1e6) {
+        std::ostringstream m;
+        m << "system/steadyStateDict: window " << dict.windowByTau << " tau (" << settings.windowLength << " s) cuts the run's "
+          << ke.time.back() - ke.time.front() << " s into " << windows << " windows (at most 1e6); use a longer window";
+        throw InputError(m.str());
+    }
     post::SteadyState result;
     try {
         result = post::detectSteadyState(ke.time, ke.value, boundary.time, boundary.value, settings);

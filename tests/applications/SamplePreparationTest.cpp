@@ -197,4 +197,20 @@ TEST_F(SamplePreparation, BadDictionariesGiveOneClearMessage) {
     EXPECT_NE(g.output.find("run packGenerator first"), std::string::npos) << g.output;
 }
 
+TEST(SamplePreparationFailure, ANumericalFailureNamesTheDictionaryThatSetsDeltaT) {
+    TemporaryCase bad("packGeneratorUnstable");
+    // 1e-4 s is some 40 times the grains' collision time: the compaction blows up at once.
+    writeCase(bad.path(), 1, "deltaT 1e-4;\n");
+    auto const r = runApplication("packGenerator", "-case " + bad.path().string() + " -quiet");
+    EXPECT_EQ(r.status, 3) << r.output;
+    EXPECT_NE(r.output.find("numerical failure"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("reduce deltaT in system/packGeneratorDict"), std::string::npos) << r.output;
+    // packGenerator reads neither controlDict nor the limits' keywords.
+    EXPECT_EQ(r.output.find("controlDict"), std::string::npos) << r.output;
+    for (char const* keyword : {"maxOverlap", "maxStepTravel", "maxEnergyGain"}) {
+        EXPECT_EQ(r.output.find(keyword), std::string::npos) << r.output;
+    }
+    EXPECT_FALSE(fs::exists(bad.path() / "constant" / "packing"));
+}
+
 }  // namespace

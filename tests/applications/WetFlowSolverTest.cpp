@@ -373,16 +373,24 @@ TEST(WetFlowSolver, RestartDropsEnergyRowsAfterTheStartTime) {
     EXPECT_EQ(readText(run.path() / "postProcessing" / "energy" / "energy.dat"), uninterrupted);
 }
 
+/// The tutorial's controlDict with another deltaT (and an energy row every step) and a time folder
+/// every `writeInterval` steps.
+void setTutorialSteps(fs::path const& root, std::string const& deltaT, std::string const& writeInterval) {
+    std::string control = readText(root / "system" / "controlDict");
+    for (auto const& [from, to] : {std::pair<std::string, std::string>{"deltaT          1.2e-07;", "deltaT " + deltaT + ";"},
+                                   {"energyInterval  1.2e-07;", "energyInterval " + deltaT + ";"},
+                                   {"writeInterval   10;", "writeInterval " + writeInterval + ";"}}) {
+        control.replace(control.find(from), from.size(), to);
+    }
+    writeText(root / "system" / "controlDict", control);
+}
+
 TEST(WetFlowSolver, NumericalFailureStopsWithAReasonAndLeavesNoPartialFolder) {
     TemporaryCase run("failure");
     copyCase(tutorial, run.path());
     // 5e-6 s is three times the small-small contact time (physics.md 4.1): the grains go through
     // each other in one or two steps.
-    std::string control = readText(run.path() / "system" / "controlDict");
-    control.replace(control.find("deltaT          1.2e-07;"), std::strlen("deltaT          1.2e-07;"), "deltaT 5e-7;");
-    control.replace(control.find("energyInterval  1.2e-07;"), std::strlen("energyInterval  1.2e-07;"), "energyInterval 5e-7;");
-    control.replace(control.find("writeInterval   10;"), std::strlen("writeInterval   10;"), "writeInterval 2;");
-    writeText(run.path() / "system" / "controlDict", control);
+    setTutorialSteps(run.path(), "5e-7", "2");
     // Faster grains, so that one step overlaps them deeply.
     std::string grains = readText(run.path() / "0" / "particles.vtp");
     grains.replace(grains.find("0.05 0 0  -0.05 0 0"), std::strlen("0.05 0 0  -0.05 0 0"), "40 0 0  -40 0 0");
@@ -399,6 +407,19 @@ TEST(WetFlowSolver, NumericalFailureStopsWithAReasonAndLeavesNoPartialFolder) {
     for (auto const& t : dem::caseio::CaseDirectory(run.path()).times()) {
         EXPECT_NO_THROW(dem::vtkio::readParticles(t.path / "particles.vtp")) << t.name;
     }
+}
+
+TEST(WetFlowSolver, AnEnergyRunawayBetweenScheduledChecksStopsBeforeItIsWritten) {
+    TemporaryCase run("runaway");
+    copyCase(tutorial, run.path());
+    // 1.6e-6 s is beyond the stability limit: over its 6 steps the normalised kinetic energy grows
+    // from 0.32 to 11, all before the 100-step check; a time folder every step.
+    setTutorialSteps(run.path(), "1.6e-06", "1");
+    auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet");
+    EXPECT_EQ(r.status, 3) << r.output;
+    EXPECT_NE(r.output.find("runaway energy"), std::string::npos) << r.output;
+    // Stopped before the end: the last step's time folder is not there.
+    EXPECT_FALSE(fs::exists(run.path() / "9.6e-06")) << r.output;
 }
 
 struct BadInput {

@@ -70,7 +70,7 @@ TEST(CaseDirectory, ListsTimeFoldersNumericallyIgnoringEverythingElse)
     EXPECT_EQ(names(scene.select(TimeSelection::parse("0,1"))),
               (std::vector<std::string>{"0", "1"}));
     EXPECT_EQ(errorOf([&] { scene.select(TimeSelection::parse("0.15")); }),
-              "no time folder 0.15; available: 0, 1e-05, 0.5, 1, 10");
+              "-time '0.15': no time folder 0.15; available: 0, 1e-05, 0.5, 1, 10");
 }
 
 TEST(CaseDirectory, EmptyCaseHasNoLatestTime)

@@ -162,7 +162,7 @@ TEST(TimeSelection, SelectingNothingIsAnError)
 {
     std::vector<TimeFolder> const three = folders({"0", "0.01", "0.02"});
     EXPECT_EQ(errorOf([&] { TimeSelection::parse("0.15").apply(three); }),
-              "no time folder 0.15; available: 0, 0.01, 0.02");
+              "-time '0.15': no time folder 0.15; available: 0, 0.01, 0.02");
     EXPECT_EQ(errorOf([&] { TimeSelection::parse("0.7:0.9").apply(three); }),
               "-time '0.7:0.9' selects no time folder; available: 0, 0.01, 0.02");
     EXPECT_NE(errorOf([] { TimeSelection().apply({}); }).find("no time folders"),
@@ -178,7 +178,7 @@ TEST(TimeSelection, LongListsOfAvailableFoldersAreShortened)
         many.push_back({i * 0.01, timeName(i * 0.01), ""});
     }
     EXPECT_EQ(errorOf([&] { TimeSelection::parse("7").apply(many); }),
-              "no time folder 7; available: 0, 0.01, 0.02, 0.03, 0.04, ..., 0.46, 0.47, 0.48, "
+              "-time '7': no time folder 7; available: 0, 0.01, 0.02, 0.03, 0.04, ..., 0.46, 0.47, 0.48, "
               "0.49, 0.5 (51 folders)");
 }
 

@@ -7,6 +7,7 @@
 #include "RobustnessSupport.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -32,6 +33,7 @@ struct Entry {
     std::vector<Edit> edits;
     std::string expect;
     int line = 0;
+    std::string source;  ///< corpus.txt or hostile.txt
 };
 
 std::string trim(std::string s) {
@@ -40,12 +42,18 @@ std::string trim(std::string s) {
     return s.substr(first, s.find_last_not_of(" \t") - first + 1);
 }
 
+/// \\n, \\t, \\r and \\xHH (one byte).
 std::string unescape(std::string const& s) {
     std::string out;
     for (std::size_t i = 0; i < s.size(); ++i) {
-        if (s[i] == '\\' && i + 1 < s.size() && (s[i + 1] == 'n' || s[i + 1] == 't')) {
-            out += s[i + 1] == 'n' ? '\n' : '\t';
+        char const next = i + 1 < s.size() ? s[i + 1] : '\0';
+        if (s[i] == '\\' && (next == 'n' || next == 't' || next == 'r')) {
+            out += next == 'n' ? '\n' : next == 't' ? '\t' : '\r';
             ++i;
+        } else if (s[i] == '\\' && next == 'x' && i + 3 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 2])) &&
+                   std::isxdigit(static_cast<unsigned char>(s[i + 3]))) {
+            out += static_cast<char>(std::stoi(s.substr(i + 2, 2), nullptr, 16));
+            i += 3;
         } else {
             out += s[i];
         }
@@ -64,22 +72,23 @@ std::vector<std::string> split(std::string const& s, std::string const& by) {
     return parts;
 }
 
-std::vector<Entry> readCorpus() {
+/// The entries of data/<source>.
+std::vector<Entry> readCorpus(std::string const& source) {
     std::vector<Entry> entries;
-    std::istringstream in(readText(fs::path(DEM_TEST_DATA_DIR) / "corpus.txt"));
+    std::istringstream in(readText(fs::path(DEM_TEST_DATA_DIR) / source));
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         std::string const t = trim(line);
         if (t.empty() || t[0] == '#') continue;
         auto fields = split(line, "|");
-        if (fields.size() != 8) throw std::runtime_error("corpus.txt:" + std::to_string(number) + ": expected 8 fields");
+        if (fields.size() != 8) throw std::runtime_error(source + ":" + std::to_string(number) + ": expected 8 fields");
         for (auto& f : fields) f = trim(f);
         Edit const edit{fields[3], fields[4], unescape(fields[5]), unescape(fields[6])};
         if (!entries.empty() && entries.back().name == fields[0]) {
             entries.back().edits.push_back(edit);
             entries.back().expect = fields[7];
         } else {
-            entries.push_back({fields[0], fields[1], fields[2], {edit}, fields[7], number});
+            entries.push_back({fields[0], fields[1], fields[2], {edit}, fields[7], number, source});
         }
     }
     return entries;
@@ -111,6 +120,7 @@ void apply(fs::path const& root, Edit const& e) {
     } else if (e.action == "append") {
         writeText(path, readText(path) + e.replace);
     } else if (e.action == "write") {
+        if (fs::is_directory(path)) fs::remove_all(path);
         writeText(path, e.replace);
     } else if (e.action == "mkdir") {
         fs::remove_all(path);
@@ -129,7 +139,7 @@ class BadInputCorpus : public ::testing::TestWithParam<Entry> {};
 
 TEST_P(BadInputCorpus, OneLineNamingTheFileExitOneCaseUntouched) {
     Entry const& entry = GetParam();
-    SCOPED_TRACE("corpus.txt:" + std::to_string(entry.line) + " " + entry.name);
+    SCOPED_TRACE(entry.source + ":" + std::to_string(entry.line) + " " + entry.name);
     TemporaryCase c("corpus-" + entry.name);
     fs::path const base = entry.base == "tutorial" ? fs::path(DEM_SOURCE_DIR) / "tutorials" / "binaryCollision"
                                                    : fs::path(DEM_TEST_DATA_DIR) / entry.base;
@@ -138,26 +148,45 @@ TEST_P(BadInputCorpus, OneLineNamingTheFileExitOneCaseUntouched) {
     auto const before = snapshot(c.path());
 
     Outcome const o = dem::test::runOnCase(entry.application, c.path());
-    EXPECT_EQ(o.status, 1) << o.err << o.out;
-    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
-    EXPECT_TRUE(!o.err.empty() && o.err.back() == '\n') << o.err;
     std::vector<std::string> wanted;
     std::string named = entry.edits.back().file;
+    int expectedStatus = 1;
     for (auto const& part : split(entry.expect, "&&")) {
         std::string const w = trim(part);
         if (w.empty()) continue;
-        if (w[0] == '@') named = w.substr(1);
+        if (w.rfind("exit ", 0) == 0) expectedStatus = std::stoi(w.substr(5));
+        else if (w[0] == '@') named = w.substr(1);
         else wanted.push_back(w);
     }
+    EXPECT_EQ(o.status, expectedStatus) << o.err << o.out;
+    if (expectedStatus != 1) {
+        // An odd input that runs (exit 0) or a numerical failure (exit 3): only its words are held.
+        for (auto const& w : wanted) EXPECT_NE((o.out + o.err).find(w), std::string::npos) << "'" << w << "' not in: " << o.err;
+        return;
+    }
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_TRUE(!o.err.empty() && o.err.back() == '\n') << o.err;
     if (entry.expect == "no time folder") named = c.path().filename().string();
     wanted.push_back(named);
     for (auto const& w : wanted) EXPECT_NE(o.err.find(w), std::string::npos) << "'" << w << "' not in: " << o.err;
     EXPECT_EQ(snapshot(c.path()), before) << "the case changed";
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, BadInputCorpus, ::testing::ValuesIn(readCorpus()),
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInputCorpus, ::testing::ValuesIn(readCorpus("corpus.txt")),
+                         [](::testing::TestParamInfo<Entry> const& param) { return param.param.name; });
+// The hostile pass of issue 26 (docs/robustness.md): odd and bad inputs, each with its outcome.
+INSTANTIATE_TEST_SUITE_P(Hostile, BadInputCorpus, ::testing::ValuesIn(readCorpus("hostile.txt")),
                          [](::testing::TestParamInfo<Entry> const& param) { return param.param.name; });
 
-TEST(BadInputCorpusSize, AtLeastSixtyEntries) { EXPECT_GE(readCorpus().size(), 60u); }
+TEST(BadInputCorpusSize, AtLeastSixtyEntries) { EXPECT_GE(readCorpus("corpus.txt").size(), 60u); }
+
+TEST(BadInputCorpusSize, NamesAreUniqueAcrossBothFiles) {
+    std::map<std::string, std::string> seen;
+    for (char const* source : {"corpus.txt", "hostile.txt"}) {
+        for (auto const& e : readCorpus(source)) {
+            EXPECT_TRUE(seen.emplace(e.name, source).second) << e.name << " in " << source << " and " << seen[e.name];
+        }
+    }
+}
 
 }  // namespace

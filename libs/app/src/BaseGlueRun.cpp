@@ -99,6 +99,12 @@ int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostrea
     Dictionary const report = Dictionary::read(run.constantDir() / "packing" / "packingReport", "constant/packing/packingReport");
     Eigen::Vector3d const boxMin = report.vector("boxMin");
     Eigen::Vector3d const boxMax = report.vector("boxMax");
+    if (!((boxMax - boxMin).minCoeff() > 0.0) || !(boxMax - boxMin).allFinite()) {
+        std::ostringstream m;
+        m << "constant/packing/packingReport: boxMin and boxMax span " << (boxMax - boxMin).transpose()
+          << " m; the base needs a box with sides > 0; run packGenerator again";
+        throw InputError(m.str());
+    }
     if (!options.overwrite && (fs::exists(run.root() / "0") || fs::exists(run.constantDir() / "domain"))) {
         throw InputError("0/ or constant/domain exists; run with -overwrite to replace them");
     }
@@ -107,6 +113,21 @@ int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostrea
     double const dMin = 2.0 * sample.radius.minCoeff();
     if (s.baseDiameter == 0.0) s.baseDiameter = 2.0 * sample.radius.maxCoeff();
     if (s.gap == 0.0) s.gap = 0.02 * dMin;
+    if (double const height = boxMax.z() - boxMin.z(); s.gap > height) {
+        std::ostringstream m;
+        m << "system/baseGlueDict: gap " << s.gap << " m is more than the packing's height " << height
+          << " m (constant/packing/packingReport): the sample would fall further than its own height onto the base";
+        throw InputError(m.str());
+    }
+    // The base's grains, counted before they are made: a row finer than a hundredth of the
+    // smallest grain is no rough base, and would not fit in memory.
+    if (double const count = (boxMax.x() - boxMin.x()) / s.baseDiameter * (boxMax.y() - boxMin.y()) / s.baseDiameter;
+        s.baseDiameter < 0.01 * dMin || !(count < 1e8)) {
+        std::ostringstream m;
+        m << "system/baseGlueDict: baseDiameter " << s.baseDiameter << " m is below a hundredth of the smallest grain ("
+          << dMin << " m): about " << count << " base grains; use a diameter near the grains'";
+        throw InputError(m.str());
+    }
     Box const box{boxMax.x() - boxMin.x(), boxMax.y() - boxMin.y()};
 
     // The sample, its walls gone: x and y from the box's corner (periodic), its bottom just above
@@ -124,12 +145,6 @@ int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostrea
     setup::Random random(s.seed);
     GrainId firstId = 0;
     for (auto gid : sample.id) firstId = std::max(firstId, gid + 1);
-    if (!(box.periodX > 0.0) || !(box.periodY > 0.0) || !std::isfinite(box.periodX * box.periodY)) {
-        std::ostringstream m;
-        m << "constant/packing/packingReport: boxMin and boxMax span " << box.periodX << " x " << box.periodY
-          << " m across; the base needs a box with sides > 0; run packGenerator again";
-        throw InputError(m.str());
-    }
     auto const base = [&] {
         try {
             return setup::roughBase(box.periodX, box.periodY, s.baseDiameter, s.baseSpacing, s.baseJitter, random, firstId);

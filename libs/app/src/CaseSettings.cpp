@@ -5,6 +5,9 @@
 #include <cmath>
 #include <numbers>
 #include <ostream>
+#include <string>
+#include <string_view>
+#include <utility>
 
 namespace dem::app {
 
@@ -65,6 +68,11 @@ CapillaryProperties readCapillaryProperties(caseio::CaseDirectory const& run, do
     }
     double const fallbackVolume = std::pow(0.1 * meanDiameter, 3);
     c.bridgeVolume = d.scalarOr("bridgeVolume", fallbackVolume, Range::positive());
+    if (c.bridgeVolume > std::pow(meanDiameter, 3)) {
+        throw d.errorAt("bridgeVolume", "'bridgeVolume' " + d.valueText("bridgeVolume") + " m^3 is more than a cube of the mean diameter (" +
+                                            std::to_string(std::pow(meanDiameter, 3)) +
+                                            " m^3): the liquid bridge law holds for pendular bridges, far smaller than the grains");
+    }
     c.viscosity = d.scalarOr("viscosity", 0.0, Range::nonNegative());
     c.roughness = d.scalarOr("roughness", 1e-3 * meanDiameter, Range::positive());
     c.lambdaFactor = d.scalarOr("lambdaFactor", 0.9, Range::positive());
@@ -103,11 +111,20 @@ ControlSettings readControl(caseio::CaseDirectory const& run, std::ostream& log)
     c.dampingVelocity = d.choiceOr("dampingVelocity", "predicted", {"predicted", "lagged"}) == "lagged"
                             ? integrate::DampingVelocity::lagged
                             : integrate::DampingVelocity::predicted;
-    c.skinFactor = d.scalarOr("skin", 0.1, Range::positive());
+    // Beyond a few diameters the list holds most pairs of the sample (its memory grows as N^2).
+    c.skinFactor = d.scalarOr("skin", 0.1, Range::openClosed(0.0, 10.0));
     c.energyInterval = d.scalarOr("energyInterval", 0.0, Range::nonNegative());
     c.progressInterval = d.scalarOr("progressInterval", 5.0, Range::nonNegative());
     c.maxOverlap = d.scalarOr("maxOverlap", 0.05, Range::positive());
     c.maxStepTravel = d.scalarOr("maxStepTravel", 0.02, Range::positive());
+    // Counted in steps: beyond 1e15 steps an interval is no schedule (and overflows the count).
+    for (auto [key, interval] : {std::pair{"writeInterval", c.writeInterval}, std::pair{"energyInterval", c.energyInterval}}) {
+        double const steps = c.writeControl == "timeStep" && std::string_view(key) == "writeInterval" ? interval : interval / c.deltaT;
+        if (steps > 1e15) {
+            throw d.errorAt(key, "'" + std::string(key) + "' " + d.valueText(key) + " is " + std::to_string(steps) +
+                                     " steps (at most 1e15); check its units");
+        }
+    }
     c.maxEnergyGain = d.scalarOr("maxEnergyGain", 2.0, Range::nonNegative());
     c.threads = static_cast<int>(d.integerOr("threads", 0, Range::closed(0, 1024)));
     c.sortGrains = d.booleanOr("sortGrains", true);

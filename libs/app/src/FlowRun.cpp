@@ -7,6 +7,7 @@
 #include "dem/app/StabilityReport.hpp"
 #include "dem/caseio/AtomicFile.hpp"
 #include "dem/caseio/InputError.hpp"
+#include "dem/caseio/InputFile.hpp"
 #include "dem/caseio/Table.hpp"
 #include "dem/solver/TimeLoop.hpp"
 
@@ -256,6 +257,21 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
         }
     }
 
+    // The capillary pull holds touching grains at an overlap of pull / kn (of the smaller radius:
+    // kappa sqrt(R_i R_j) / (kn R_j), worst for the largest on the smallest): a cohesion that
+    // would hold them beyond maxOverlap fails the run at the first bridged contact.
+    if (capillary.wet()) {
+        double const held = capillary.kappa / granular.normalStiffness * std::sqrt(p.radius.maxCoeff() / p.radius.minCoeff());
+        if (held > control.maxOverlap) {
+            std::ostringstream s;
+            s.precision(3);
+            s << "constant/capillaryProperties: the capillary pull (kappa " << capillary.kappa
+              << " N/m) holds touching grains at an overlap of " << held << " of the smaller radius against kn "
+              << granular.normalStiffness << " N/m (constant/granularProperties), beyond maxOverlap " << control.maxOverlap
+              << " (system/controlDict): lower the cohesion or stiffen the contacts";
+            throw InputError(s.str());
+        }
+    }
     checkInitialOverlaps(p, box, control.maxOverlap, start.name);
     checkInitialState(p, control, granular, start.name);
     if (options.perturb > 0) perturbVelocities(p, options.perturb, log);
@@ -344,10 +360,15 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
     log << "\n"
         << std::flush;
 
+    // Every output in a place it can go, before the first is written.
+    fs::path const energyFile = run.root() / "postProcessing" / "energy" / "energy.dat";
+    for (fs::path const& output : {energyFile, run.root() / "particles.pvd", run.root() / "contacts.pvd"}) {
+        caseio::requireWritablePlace(run.root(), output);
+    }
+    EnergyFile energy(energyFile, t0);
     // A run killed between renaming a time folder into place and updating the collections left
     // them one folder behind: bring them up to date now that the input is known to be good.
     updateCollections(run);
-    EnergyFile energy(run.root() / "postProcessing" / "energy" / "energy.dat", t0);
     TimeFolderWriter writer(run, control);
     solver::Observers observers;
     observers.write = [&](solver::Frame const& f) {

@@ -7,6 +7,7 @@
 #include "dem/boundary/ServoWalls.hpp"
 #include "dem/caseio/AtomicFile.hpp"
 #include "dem/caseio/InputError.hpp"
+#include "dem/caseio/InputFile.hpp"
 #include "dem/setup/GeometricCompaction.hpp"
 #include "dem/setup/RandomPlacement.hpp"
 #include "dem/setup/SizeDistribution.hpp"
@@ -14,6 +15,8 @@
 #include "dem/vtkio/ParticleFile.hpp"
 
 #include <chrono>
+#include <stdexcept>
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -53,6 +56,12 @@ struct PackingSettings {
     bool binary = true;
 };
 
+/// The machine's memory in bytes (0 where it cannot be told).
+double physicalMemoryBytes() {
+    long const pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+}
+
 PackingSettings readPackingSettings(caseio::CaseDirectory const& run, double normalStiffness, std::ostream& log) {
     Dictionary const d = run.systemDict("packGeneratorDict");
     PackingSettings s;
@@ -60,6 +69,10 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, double nor
     s.dMin = d.scalar("dMin", Range::positive());
     s.dMax = d.scalar("dMax", Range::positive());
     if (s.dMax < s.dMin) throw d.errorAt("dMax", "'dMax' must be >= 'dMin'");
+    if (s.dMax > 1e3 * s.dMin) {
+        throw d.errorAt("dMax", "'dMax' " + d.valueText("dMax") + " is more than 1000 times 'dMin' " + d.valueText("dMin") +
+                                    ": no packing of this tool spans three decades of sizes; check the units");
+    }
     s.confiningStress = d.scalar("confiningStress", Range::positive());
     // Stage 1 compacts at a stress whose overlaps are about 1e-3 d_min (P d_min / k_n = 1e-3), where
     // the grains rearrange sqrt(compactionStress / confiningStress) times faster; stage 2 unloads to
@@ -88,6 +101,19 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, double nor
     s.checkInterval = d.scalarOr("checkInterval", 1e-4, Range::positive());
     s.maxTime = d.scalarOr("maxTime", 0.2, Range::positive());
     s.binary = d.choiceOr("writeFormat", "binary", {"binary", "ascii"}) == "binary";
+    if (s.deltaT > s.maxTime) {
+        throw d.errorAt("deltaT", "'deltaT' " + std::to_string(s.deltaT) + " s is longer than maxTime " + std::to_string(s.maxTime) +
+                                      " s: the compaction would not make one step");
+    }
+    if (s.checkInterval > s.maxTime) {
+        throw d.errorAt("checkInterval", "'checkInterval' " + std::to_string(s.checkInterval) + " s is longer than maxTime " +
+                                             std::to_string(s.maxTime) + " s: the compaction could never be seen to converge");
+    }
+    // About 1 kB a grain while compacting: refuse what this machine cannot hold, before allocating.
+    if (double const bytes = 1024.0 * static_cast<double>(s.grains), memory = physicalMemoryBytes(); memory > 0 && bytes > 0.8 * memory) {
+        throw d.errorAt("nGrains", "'nGrains' " + std::to_string(s.grains) + " needs about " + std::to_string(bytes / 1e9) +
+                                       " GB of memory; this machine has " + std::to_string(memory / 1e9) + " GB");
+    }
     d.warnUnknown(log);
     return s;
 }
@@ -99,6 +125,7 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     GranularProperties granular = readGranularProperties(run, log);
     PackingSettings const s = readPackingSettings(run, granular.normalStiffness, log);
     fs::path const target = run.constantDir() / "packing";
+    caseio::requireWritablePlace(run.root(), target / "particles.vtp");
     if (fs::exists(target / "particles.vtp") && !options.overwrite) {
         throw InputError("constant/packing/particles.vtp exists; run with -overwrite to replace it");
     }
@@ -119,7 +146,12 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
         << std::flush;
 
     solver::Scene scene;
-    scene.particles = setup::randomPlacement(diameters, Eigen::Vector3d::Zero(), lengths, random);
+    try {
+        scene.particles = setup::randomPlacement(diameters, Eigen::Vector3d::Zero(), lengths, random);
+    } catch (std::runtime_error const& e) {
+        throw InputError(std::string("system/packGeneratorDict: initialPackingFraction ") + std::to_string(s.initialPackingFraction) +
+                         " is too dense to place the grains at random (" + e.what() + ")");
+    }
     scene.particles.setDensity(granular.density);
     log << "Random placement done in "
         << std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count() << " s\n";

@@ -96,7 +96,7 @@ solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::o
             // cap keeps it far below the grains' size, so one longer than both diameters is not a
             // state any run wrote (its force would overflow at the first step).
             double const span = 2.0 * (p.radius[p.find(ids[0])] + p.radius[p.find(ids[1])]);
-            double const spring = scene.history.tangentialSpring.col(k).norm();
+            double const spring = scene.history.tangentialSpring.col(k).stableNorm();
             if (!(spring <= span)) {
                 std::ostringstream s;
                 s << folder.name << "/contacts.vtp: tangentialSpring of the contact between grains " << ids[0] << " and "

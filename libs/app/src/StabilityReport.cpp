@@ -3,6 +3,8 @@
 #include "dem/contact/CollisionTime.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -90,18 +92,28 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
             bindingName = limitNames[worst];
         }
         auto ratio = [&](double limit) { return std::isfinite(limit) ? dt / limit : 0.0; };
-        std::snprintf(line, sizeof line, "  %-34s %10.4g %8.4f %8.4f %10.3f %10.3f %10.3f %10.3f %10.3f %8.3f\n",
-                      cand.name.c_str(), collision.contactTimeClamped, collision.restitutionClamped,
-                      dt / collision.contactTimeClamped, ratio(limits.undampedSpring), ratio(limits.dampedNormal),
-                      ratio(limits.normalDashpot), ratio(limits.tangential), ratio(limits.lubrication),
-                      dt / limitValues[worst]);
+        // An overdamped pair never rebounds: it has no collision time or restitution (not nan).
+        bool const rebounds = std::isfinite(collision.contactTimeClamped);
+        std::snprintf(line, sizeof line, "  %-34s %10s %8s %8s %10.3f %10.3f %10.3f %10.3f %10.3f %8.3f\n", cand.name.c_str(),
+                      rebounds ? format("%.4g", collision.contactTimeClamped).c_str() : "overdamped",
+                      rebounds ? format("%.4f", collision.restitutionClamped).c_str() : "0",
+                      rebounds ? format("%.4f", dt / collision.contactTimeClamped).c_str() : "-", ratio(limits.undampedSpring),
+                      ratio(limits.dampedNormal), ratio(limits.normalDashpot), ratio(limits.tangential),
+                      ratio(limits.lubrication), dt / limitValues[worst]);
         log << line;
     }
     log << "  (columns spring..lubric.: dt over each limit; a ratio above 1 is unstable)\n";
-    std::snprintf(line, sizeof line,
-                  "Smallest collision time %.4g s: dt/t_c = %.4f (%.1f steps per contact); binding limit %.4g s, dt at %.3f of it\n",
-                  report.smallestContactTime, dt / report.smallestContactTime, report.smallestContactTime / dt,
-                  report.bindingLimit, dt / report.bindingLimit);
+    if (std::isfinite(report.smallestContactTime)) {
+        std::snprintf(line, sizeof line,
+                      "Smallest collision time %.4g s: dt/t_c = %.4f (%.1f steps per contact); binding limit %.4g s, dt at %.3f of it\n",
+                      report.smallestContactTime, dt / report.smallestContactTime, report.smallestContactTime / dt,
+                      report.bindingLimit, dt / report.bindingLimit);
+    } else {
+        std::snprintf(line, sizeof line,
+                      "No collision time: every pair is overdamped (gammaN >= 2 sqrt(kn m*)), no contact rebounds; binding "
+                      "limit %.4g s, dt at %.3f of it\n",
+                      report.bindingLimit, dt / report.bindingLimit);
+    }
     log << line;
     report.safe = dt <= safeFraction * report.bindingLimit;
     if (!report.safe) {
@@ -112,7 +124,7 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
                       safeFraction * report.bindingLimit);
         log << line;
     }
-    if (report.smallestContactTime / dt < 10.0) {
+    if (std::isfinite(report.smallestContactTime) && report.smallestContactTime / dt < 10.0) {
         std::snprintf(line, sizeof line, "Warning: only %.1f steps per contact; at least 20 resolve a collision well (physics.md 6.1)\n",
                       report.smallestContactTime / dt);
         log << line;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <ostream>
+#include <string_view>
 #include <vector>
 
 namespace dem::caseio {
@@ -111,6 +112,14 @@ bool CommandLine::parse(int argc, char const* const* argv, std::ostream& out)
         throw InputError("option '" + asWritten(e.get_option_name()) + "' is given twice" +
                          seeHelp);
     } catch (po::error_with_option_name const& e) {
+        // "-perturb -case DIR": Boost takes "-case" for the value of -perturb.
+        std::string const what = e.what();
+        if (std::size_t const at = what.find("the argument ('-"); at != std::string::npos) {
+            std::size_t const from = at + std::string_view("the argument ('").size();
+            std::string const next = what.substr(from, what.find("')", from) - from);
+            throw InputError("option '" + asWritten(e.get_option_name()) + "' needs a value, found the option '" + next +
+                             "' after it" + seeHelp);
+        }
         throw InputError("option '" + asWritten(e.get_option_name()) + "': " + optionsAsWritten(e.what()) + seeHelp);
     } catch (po::error const& e) {
         throw InputError(optionsAsWritten(e.what()) + seeHelp);

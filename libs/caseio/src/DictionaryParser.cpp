@@ -224,7 +224,11 @@ Dictionary Dictionary::read(std::filesystem::path const& file, std::string displ
     }
     // A dictionary is a few kilobytes; anything this big is the wrong file.
     std::string const text = readInputFile(file, displayName, 64u << 20, "a dictionary");
-    return parse(text, std::move(displayName));
+    // A UTF-8 byte-order mark, which some editors put first, is no keyword.
+    constexpr std::string_view byteOrderMark = "\xEF\xBB\xBF";
+    std::string_view body(text);
+    if (body.starts_with(byteOrderMark)) body.remove_prefix(byteOrderMark.size());
+    return parse(body, std::move(displayName));
 }
 
 }  // namespace dem::caseio

@@ -3,6 +3,7 @@
 #include "dem/caseio/InputError.hpp"
 
 #include <cerrno>
+#include <iterator>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -45,6 +46,30 @@ struct stat statusOf(std::filesystem::path const& file, std::string const& displ
 
 void requirePlainFile(std::filesystem::path const& file, std::string const& displayName) {
     (void)statusOf(file, displayName);
+}
+
+void requireWritablePlace(std::filesystem::path const& root, std::filesystem::path const& file) {
+    namespace fs = std::filesystem;
+    fs::path const relative = file.lexically_relative(root);
+    fs::path at = root;
+    std::size_t const parts = static_cast<std::size_t>(std::distance(relative.begin(), relative.end()));
+    std::size_t k = 0;
+    for (fs::path const& part : relative) {
+        at /= part;
+        ++k;
+        std::error_code ec;
+        auto const status = fs::status(at, ec);
+        if (!fs::exists(status)) return;  // created when written
+        bool const leaf = k == parts;
+        if (!leaf && !fs::is_directory(status)) {
+            throw InputError(at.lexically_relative(root).string() + ": a file where a folder is needed (for " +
+                             relative.string() + "); move it away");
+        }
+        if (leaf && !fs::is_regular_file(status)) {
+            throw InputError(relative.string() + ": " + (fs::is_directory(status) ? "a folder" : "not a plain file") +
+                             " where a file is to be written; move it away");
+        }
+    }
 }
 
 std::string readInputFile(std::filesystem::path const& file, std::string const& displayName,

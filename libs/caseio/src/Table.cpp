@@ -67,19 +67,20 @@ TableAppender::TableAppender(fs::path file, std::vector<std::string> columns)
     std::error_code ec;
     auto const isEmpty = [&] { return !fs::exists(file_, ec) || fs::file_size(file_, ec) == 0; };
     if (!isEmpty()) {
-        dropUnfinishedLastRow();
-    }
-    bool const isNew = isEmpty();
-    if (!isNew) {
+        // The header first (where it is whole: one cut short by a kill is rewritten below): a
+        // table of other columns is the user's, and stays as it is.
         std::ifstream in(file_);
         std::string firstLine;
         std::getline(in, firstLine);
-        if (firstLine != headerLine(columns_)) {
+        if (!in.eof() && firstLine != headerLine(columns_)) {
             throw InputError(file_.string() + ": has the columns '" + firstLine +
                              "' where '" + headerLine(columns_) +
                              "' was expected; move the file away to start a new one");
         }
+        in.close();
+        dropUnfinishedLastRow();
     }
+    bool const isNew = isEmpty();
     open();
     if (isNew) {
         out_ << headerLine(columns_) << '\n' << std::flush;

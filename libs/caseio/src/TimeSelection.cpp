@@ -174,7 +174,7 @@ std::vector<TimeFolder> TimeSelection::apply(std::vector<TimeFolder> const& avai
             }
         }
         if (!item.isRange && !matched) {
-            throw InputError("no time folder " + item.text + "; available: " +
+            throw InputError("-time '" + text_ + "': no time folder " + item.text + "; available: " +
                              listTimeNames(sorted));
         }
     }

@@ -15,6 +15,8 @@ void CellList::build(ParticleArrays const& p, Box const& box, double cellSize) {
     if (n > 0) {
         lo = p.position.rowwise().minCoeff();
         Eigen::Vector3d const hi = p.position.rowwise().maxCoeff();
+        // A NaN would make the grid's dimensions undefined (callers check the state first).
+        if (!p.position.allFinite()) throw std::domain_error("CellList: a grain's position is not finite");
         length = (hi - lo).cwiseMax(cellSize);
     }
     periodic_ = {box.periodicX(), box.periodicY(), false};

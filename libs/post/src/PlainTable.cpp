@@ -1,9 +1,10 @@
 #include "dem/post/PlainTable.hpp"
 
 #include "dem/caseio/InputError.hpp"
+#include "dem/caseio/InputFile.hpp"
 
 #include <charconv>
-#include <fstream>
+#include <cmath>
 #include <sstream>
 
 namespace dem::post {
@@ -19,6 +20,30 @@ std::size_t PlainTable::column(std::string const& wanted) const {
     throw InputError(name + ": no column '" + wanted + "'; columns: " + all);
 }
 
+void PlainTable::requireFinite(std::string const& wanted) const {
+    std::size_t const c = column(wanted);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        if (!std::isfinite(rows[k][c])) {
+            std::ostringstream m;
+            m << name << ":" << lines[k] << ": " << wanted << " is " << rows[k][c] << " (expected a finite number)";
+            throw InputError(m.str());
+        }
+    }
+}
+
+void PlainTable::requireNonDecreasing(std::string const& wanted) const {
+    std::size_t const c = column(wanted);
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+        if (rows[k][c] < rows[k - 1][c]) {
+            std::ostringstream m;
+            m.precision(10);
+            m << name << ":" << lines[k] << ": " << wanted << " " << rows[k][c] << " is below the row before (" << rows[k - 1][c]
+              << ", line " << lines[k - 1] << "): the rows must be in order of " << wanted;
+            throw InputError(m.str());
+        }
+    }
+}
+
 namespace {
 
 bool parseNumber(std::string const& word, double& value) {
@@ -32,11 +57,7 @@ bool parseNumber(std::string const& word, double& value) {
 PlainTable readPlainTable(std::filesystem::path const& file, std::string const& displayName) {
     PlainTable t;
     t.name = displayName.empty() ? file.string() : displayName;
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(t.name + ": cannot open file");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    std::string const text = buffer.str();
+    std::string const text = caseio::readInputFile(file, t.name, caseio::largestInputFile, "a table");
 
     std::size_t position = 0;
     int lineNumber = 0;
@@ -69,6 +90,7 @@ PlainTable readPlainTable(std::filesystem::path const& file, std::string const& 
                              " numbers for " + std::to_string(t.columns.size()) + " columns");
         }
         t.rows.push_back(std::move(row));
+        t.lines.push_back(lineNumber);
     }
     if (t.columns.empty()) throw InputError(t.name + ": empty table (no '# ' header line)");
     return t;

@@ -164,7 +164,9 @@ SteadyState detectSteadyState(std::vector<double> const& keTime, std::vector<dou
 
     double const t0 = keTime.front(), w = s.windowLength;
     // Full windows only; a slack of 1e-9 W lets a run that ends on a window's end keep it.
-    auto const count = static_cast<int>(std::floor((keTime.back() - t0) / w + 1e-9));
+    double const windows = std::floor((keTime.back() - t0) / w + 1e-9);
+    if (!(windows < 1e7)) throw std::invalid_argument("the window cuts the run into more than 1e7 windows");
+    auto const count = static_cast<int>(windows);
     SteadyState out;
     out.hasBoundary = !boundary.empty();
     out.windows.resize(static_cast<std::size_t>(std::max(count, 0)));

@@ -109,7 +109,9 @@ std::string vtkReason(std::string const& message) {
     std::string const text = std::regex_replace(
         hasSourceLine ? message.substr(firstLineEnd + 1) : message, sourceObject, "");
     std::string out;
-    for (char ch : text) {
+    // VTK 9.1 names the PointData element for a bad cell data array too.
+    static std::regex const wrongBlock(R"re((cell data array "[^"]*") from PointData)re");
+    for (char ch : std::regex_replace(text, wrongBlock, "$1")) {
         bool const space = std::isspace(static_cast<unsigned char>(ch)) != 0;
         if (space && (out.empty() || out.back() == ' ')) continue;
         out += space ? ' ' : ch;

@@ -21,6 +21,11 @@ std::string readInputFile(std::filesystem::path const& file, std::string const& 
 /// InputError as readInputFile() unless `file` is a plain file (or a link to one) that exists.
 void requirePlainFile(std::filesystem::path const& file, std::string const& displayName);
 
+/// InputError, before anything is written, unless `file` can be written where it is: every
+/// folder above it, from `root` down, a folder or not there yet, and the file itself a plain file
+/// or not there yet. Messages name the path relative to `root`.
+void requireWritablePlace(std::filesystem::path const& root, std::filesystem::path const& file);
+
 /// The largest input file any application reads: 4 GiB.
 inline constexpr std::uintmax_t largestInputFile = std::uintmax_t(4) << 30;
 

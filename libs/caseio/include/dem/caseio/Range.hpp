@@ -29,6 +29,8 @@ struct Range {
     static Range closedOpen(double a, double b) { return {a, b, true, false}; }
     /// (a, b).
     static Range open(double a, double b) { return {a, b, false, false}; }
+    /// (a, b]
+    static Range openClosed(double a, double b) { return {a, b, false, true}; }
 
     /// True if `value` lies inside the range.
     bool contains(double value) const;

@@ -357,7 +357,12 @@ private:
         // The largest squared displacement of the step's first pass (0 before any: a first build).
         double largest = 0.0;
         for (auto const& d : blockDisplacement_) largest = std::max(largest, d.squared);
-        if (rebuildNext_ || list_.needsRebuildAfter(largest, p.size())) {
+        bool const lost = std::any_of(blockDisplacement_.begin(), blockDisplacement_.end(),
+                                      [](auto const& d) { return !std::isfinite(d.squared); });
+        if (rebuildNext_ || lost || list_.needsRebuildAfter(largest, p.size())) {
+            // A grain thrown out of the finite range (an unstable step) stops the run here, with
+            // its id, before the cell list is asked to place it.
+            if (lost || !p.position.allFinite()) checkState();
             // Grains sorted in space at every rebuild (a function of positions and ids only, so a
             // restart, which rebuilds at the same steps, sorts the same way); the dashpot
             // velocities move with them.
