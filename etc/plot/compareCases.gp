@@ -64,9 +64,8 @@ if (words(forces) > 0) {
             any = 0
             do for [i=1:words(forces)] { any = any + filled(word(forces, i)."/".kind.region.".dat") }
             if (any == 0) {
-                unset logscale y
-                plot [0:1] [0:1] NaN notitle
-                set logscale y
+                note = "no contacts"
+                load dir."/emptyPanel.gp"
             } else {
                 plot for [i=1:words(forces)] word(forces, i)."/".kind.region.".dat" \
                      using 1:(positive($2)) with linespoints pointtype 6+i title "{/Symbol a} = ".word(forceLabels, i)

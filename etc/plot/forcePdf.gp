@@ -32,23 +32,19 @@ do for [region in "Solid Fluid"] {
     file = folder."/normal".region.".dat"
     set title (region eq "Solid" ? "(a) solid-like" : "(b) fluid-like")
     set ylabel "pdf"
+    set xlabel (logBins ? "|f_n| / <m> g" : "f_n / <m> g")
     if (rows(file) == 0) {
-        set label 2 "no contacts" at graph 0.5, graph 0.5 center
-        unset logscale y
-        plot [0:1] [0:1] NaN notitle
-        set logscale y
-        unset label 2
+        note = "no contacts"
+        load dir."/emptyPanel.gp"
     } else {
         if (logBins) {
             set logscale x
             set format x "10^{%T}"
-            set xlabel "|f_n| / <m> g"
             plot file using (abs($1)):(compressive($1, $2)) with linespoints pointtype 7 linecolor rgb "dark-blue" title "compressive f_n^+", \
                  file using (abs($1)):(tensile($1, $2)) with linespoints pointtype 6 linecolor rgb "dark-red" title "tensile f_n^-"
             unset logscale x
             set format x "% h"
         } else {
-            set xlabel "f_n / <m> g"
             plot file using 1:(compressive($1, $2)) with linespoints pointtype 7 linecolor rgb "dark-blue" title "compressive f_n^+", \
                  file using 1:(tensile($1, $2)) with linespoints pointtype 6 linecolor rgb "dark-red" title "tensile f_n^-"
         }
@@ -65,11 +61,8 @@ do for [region in "Solid Fluid"] {
     set ylabel "pdf"
     set xlabel "f_t / <m> g"
     if (rows(file) == 0) {
-        set label 2 "no contacts" at graph 0.5, graph 0.5 center
-        unset logscale y
-        plot [0:1] [0:1] NaN notitle
-        set logscale y
-        unset label 2
+        note = "no contacts"
+        load dir."/emptyPanel.gp"
     } else {
         if (logBins) { set logscale x; set format x "10^{%T}" }
         plot file using 1:(positive($2)) with linespoints pointtype 7 linecolor rgb "dark-green" notitle
