@@ -12,3 +12,8 @@ set_tests_properties(etc:BridgeVariants PROPERTIES LABELS etc TIMEOUT 600)
 add_test(NAME etc:FlowConvergence
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/FlowConvergenceTest.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(etc:FlowConvergence PROPERTIES LABELS etc TIMEOUT 600)
+
+# etc/plot/renderFrame: pictures of a time folder, and the soft failure where VTK cannot draw (issue 27).
+add_test(NAME etc:RenderFrame
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/RenderFrameTest.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(etc:RenderFrame PROPERTIES LABELS etc TIMEOUT 600)
