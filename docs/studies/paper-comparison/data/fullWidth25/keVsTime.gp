@@ -1,6 +1,6 @@
 # Kinetic energy per grain (over <m> g <d>/2) against time at 25 degrees, wet: the paper's full
 # width (27 <d>, 19,628 grains) against the reduced box (8.6 <d>, 2,000 grains).
-#   cd etc/results/fullWidth25 && gnuplot keVsTime.gp
+#   cd docs/studies/paper-comparison/data/fullWidth25 && gnuplot keVsTime.gp
 width = 800; height = 560
 load "../../plot/pngTerminal.gp"
 set output "keVsTime.png"
