@@ -40,12 +40,12 @@ def dictionary_value(path, keyword, fallback):
     return float(match.group(1)) if match else fallback
 
 
-def read_polydata(path):
+def read_polydata(path, may_be_empty=False):
     reader = vtk.vtkXMLPolyDataReader()
     reader.SetFileName(path)
     reader.Update()
     data = reader.GetOutput()
-    if data is None or data.GetNumberOfPoints() == 0:
+    if data is None or (data.GetNumberOfPoints() == 0 and not may_be_empty):
         fail(path + ": no points")
     return data
 
@@ -290,6 +290,7 @@ class Picture:
         image.ReadFrontBufferOff()
         image.Update()
         writer = vtk.vtkPNGWriter()
+        writer.SetCompressionLevel(9)
         writer.SetFileName(path)
         writer.SetInputConnection(image.GetOutputPort())
         writer.Write()
@@ -359,35 +360,35 @@ def main(argv):
 
     contacts_path = os.path.join(folder, "contacts.vtp")
     if os.path.isfile(contacts_path):
-        contacts = read_polydata(contacts_path) if os.path.getsize(contacts_path) > 0 else None
-        if contacts is not None and contacts.GetNumberOfCells() > 0:
+        contacts = read_polydata(contacts_path, may_be_empty=True)  # a time folder may have no contacts
+        if contacts.GetNumberOfCells() > 0:
             array(contacts.GetCellData(), "normalForce", contacts_path)
-            for name, sign, colours, label in (("compressive", 1, COMPRESSIVE_COLOURS, "compressive"),
-                                              ("tensile", -1, TENSILE_COLOURS, "tensile")):
-                network = force_network(contacts, sign, units, 0.3 * units.min_diameter)
-                picture = Picture(width, height, bounds, units.inclination)
-                picture.add(ghost_grains(particles))
-                if base is not None:
-                    picture.add(base_actor(particles))
-                if network[0] is None:
-                    picture.caption("No %s contacts, %s" % (label, title_time))
-                else:
-                    tubes, strongest, count, reference = network
-                    force_table = lookup_table(colours, 0.0, reference)
-                    mapper = vtk.vtkPolyDataMapper()
-                    mapper.SetInputConnection(tubes.GetOutputPort())
-                    mapper.SetLookupTable(force_table)
-                    mapper.SetScalarModeToUsePointFieldData()
-                    mapper.SelectColorArray("force")
-                    mapper.ScalarVisibilityOn()
-                    actor = vtk.vtkActor()
-                    actor.SetMapper(mapper)
-                    picture.add(actor)
-                    picture.colour_bar(force_table, units.force_label)
-                    picture.caption("%d %s pairs, %s (width by force; strongest %.3g %s)"
-                                    % (count, label, title_time, strongest, units.force_unit))
-                picture.save(os.path.join(out_dir, name + ".png"))
-                written.append(name + ".png")
+        for name, sign, colours, label in (("compressive", 1, COMPRESSIVE_COLOURS, "compressive"),
+                                          ("tensile", -1, TENSILE_COLOURS, "tensile")):
+            network = force_network(contacts, sign, units, 0.3 * units.min_diameter)
+            picture = Picture(width, height, bounds, units.inclination)
+            picture.add(ghost_grains(particles))
+            if base is not None:
+                picture.add(base_actor(particles))
+            if network[0] is None:
+                picture.caption("No %s contacts, %s" % (label, title_time))
+            else:
+                tubes, strongest, count, reference = network
+                force_table = lookup_table(colours, 0.0, reference)
+                mapper = vtk.vtkPolyDataMapper()
+                mapper.SetInputConnection(tubes.GetOutputPort())
+                mapper.SetLookupTable(force_table)
+                mapper.SetScalarModeToUsePointFieldData()
+                mapper.SelectColorArray("force")
+                mapper.ScalarVisibilityOn()
+                actor = vtk.vtkActor()
+                actor.SetMapper(mapper)
+                picture.add(actor)
+                picture.colour_bar(force_table, units.force_label)
+                picture.caption("%d %s pairs, %s (width by force; strongest %.3g %s)"
+                                % (count, label, title_time, strongest, units.force_unit))
+            picture.save(os.path.join(out_dir, name + ".png"))
+            written.append(name + ".png")
     print("renderFrame: " + folder + " -> " + out_dir + "/ (" + ", ".join(written) + ")")
 
 
