@@ -43,7 +43,7 @@ find_package(OpenMP COMPONENTS CXX)  # optional: threads in the pair loop and th
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
-# The five executables land in bin/ at the top of the repository (case-format.md).
+# The five executables land in bin/ at the top of the repository (docs/user/case-format.md).
 set(DEM_BIN_DIR ${CMAKE_SOURCE_DIR}/bin)
 
 add_subdirectory(libs)

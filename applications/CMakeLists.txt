@@ -1,4 +1,4 @@
-# One thin main per application (architecture.md); the executables land in bin/.
+# One thin main per application (docs/developer/architecture.md); the executables land in bin/.
 function(dem_add_application name)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/${name}.cpp)
     return()

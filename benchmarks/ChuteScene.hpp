@@ -26,7 +26,7 @@
 
 namespace dem::bench {
 
-// Table 1 of the paper (physics.md 1) and the defaults of physics.md "Decisions".
+// Table 1 of the paper (docs/physics.md 1) and the defaults of docs/physics.md "Decisions".
 inline constexpr double kn = 1e6, kt = 8e5, gammaN = 0.5, gammaT = 0.5, mu = 0.4, rho = 2600.0, dt = 1.2e-7;
 inline constexpr double meanDiameter = 1.0667e-3;
 inline constexpr double alphaDegrees = 25.0;

@@ -1,4 +1,4 @@
-// Run time against error (physics.md 6b): the head-on damped binary collisions (small-small,
+// Run time against error (docs/physics.md 6b): the head-on damped binary collisions (small-small,
 // small-large, large-large pairs, 40 onset phases each, error against the exact restitution of
 // the force-clamped spring-dashpot: mean and largest |e - e_exact|, and the signed mean bias) and a small flowing chute (wet, from one developed state,
 // error of the mean kinetic energy per grain over a fixed physical time against a dt0/16
@@ -29,7 +29,7 @@ using namespace dem;
 using Clock = std::chrono::steady_clock;
 
 struct CollisionError {
-    double bias = 0.0;  ///< mean of e - e_exact over the phases (physics.md 4.1's "mean bias")
+    double bias = 0.0;  ///< mean of e - e_exact over the phases (docs/physics.md 4.1's "mean bias")
     double mean = 0.0, max = 0.0, steps = 0.0;
 };
 
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
         std::printf(fmt, v...);
         std::fprintf(table, fmt, v...);
     };
-    both("# Work-precision study (physics.md 6b); dt0 = %.3g s. Collisions: |e - e_exact| over 40 onset phases,\n"
+    both("# Work-precision study (docs/physics.md 6b); dt0 = %.3g s. Collisions: |e - e_exact| over 40 onset phases,\n"
          "# e_exact the force-clamped restitution. Flow: wet chute, %lld mobile grains, %.3g s of flow from one\n"
          "# developed state, time-averaged KE per grain against the dt0/16 run (same damping mode).\n",
          bench::dt, static_cast<long long>(mobile), static_cast<double>(flowSteps) * bench::dt);

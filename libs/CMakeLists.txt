@@ -1,4 +1,4 @@
-# One target per library; dependencies run one way (architecture.md):
+# One target per library; dependencies run one way (docs/developer/architecture.md):
 # core <- contact, neighbour, boundary, integrate <- solver; core <- setup;
 # core <- caseio <- vtkio, post; applications <- all.
 set(DEM_LIB_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post app

@@ -1,4 +1,4 @@
-// steadyState: when did the flow stop drifting? (physics.md 7.1) The mean kinetic energy of
+// steadyState: when did the flow stop drifting? (docs/physics.md 7.1) The mean kinetic energy of
 // postProcessing/energy/energy.dat and the plug boundary of layerProfile -timeSeries
 // (postProcessing/layerProfile/timeSeries/boundary.dat) in consecutive windows; the computing is
 // in libs/post (SteadyState.hpp).
@@ -135,7 +135,7 @@ void report(post::SteadyState const& r, double tau, post::SteadyStateDict const&
 int run(int argc, char* argv[]) {
     dem::caseio::CommandLine commandLine(
         {application,
-         "Finds when the flow became steady (physics.md 7.1): the mean normalizedKE of postProcessing/energy/energy.dat "
+         "Finds when the flow became steady (docs/physics.md 7.1): the mean normalizedKE of postProcessing/energy/energy.dat "
          "changes by less than keTolerance between consecutive windows and the plug boundary of "
          "postProcessing/layerProfile/timeSeries/boundary.dat is stable over boundaryWindows windows, to the end of "
          "the run; or, with 'criterion trend;', a straight line through the window means drifts by less than "

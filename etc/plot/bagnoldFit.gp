@@ -1,4 +1,4 @@
-# The Bagnold fit of layerProfile -bagnold (physics.md 4.7): the velocity profile and both fits.
+# The Bagnold fit of layerProfile -bagnold (docs/physics.md 4.7): the velocity profile and both fits.
 #   gnuplot -c bagnoldFit.gp PROFILE CURVES OUTDIR [TITLE [errors]]
 # PROFILE: layerProfile's profile.dat (columns z zByD phi vx vxNorm ...); CURVES: its
 # bagnoldFit.dat (columns zByD fixedExponent freeExponent, over the fitted range); OUTDIR gets

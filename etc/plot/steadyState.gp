@@ -1,5 +1,5 @@
 # steadyState -plot: the kinetic energy and the plug boundary with their window means and the
-# detected start of the steady state (physics.md 7.1).
+# detected start of the steady state (docs/physics.md 7.1).
 #   gnuplot -c steadyState.gp ENERGY WINDOWS BOUNDARY OUTDIR [STEADY_TIME]
 # ENERGY: postProcessing/energy/energy.dat (columns time kineticEnergy normalizedKE ...);
 # WINDOWS: steadyState's windows.dat (columns window start end keSamples keMean keError keChange

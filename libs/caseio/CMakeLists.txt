@@ -1,5 +1,5 @@
 # Case I/O: OpenFOAM-style dictionaries, case directories and time folders, atomic writes,
-# plain-text tables and the command line shared by the five applications (case-format.md).
+# plain-text tables and the command line shared by the five applications (docs/user/case-format.md).
 add_library(dem_caseio
   src/AtomicFile.cpp
   src/AtomicDirectory.cpp

@@ -1,4 +1,4 @@
-# dem::vtkio: the only target that links VTK (architecture.md). Its public headers include no
+# dem::vtkio: the only target that links VTK (docs/developer/architecture.md). Its public headers include no
 # VTK header, and VTK is linked PRIVATE, so nothing that uses dem::vtkio sees VTK.
 add_library(dem_vtkio
   src/Collection.cpp

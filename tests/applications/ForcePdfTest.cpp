@@ -53,7 +53,7 @@ TEST(ForcePdf, WritesTheFourPdfsOfTheContractWithHandCountedBins) {
     std::map<std::string, PlainTable> pdf;
     for (char const* name : {"normalSolid", "normalFluid", "tangentialSolid", "tangentialFluid"}) {
         std::string const text = readText(folder / (std::string(name) + ".dat"));
-        EXPECT_EQ(text.rfind("# f pdf", 0), 0u) << name;  // case-format.md: columns `f pdf`
+        EXPECT_EQ(text.rfind("# f pdf", 0), 0u) << name;  // docs/user/case-format.md: columns `f pdf`
         pdf[name] = readPlainTable(folder / (std::string(name) + ".dat"), name);
         EXPECT_NEAR(integral(pdf[name]), 1.0, 1e-12) << name;
     }

@@ -27,7 +27,7 @@ std::string header(fs::path const& table) {
     return text.substr(0, text.find('\n'));
 }
 
-double const unit = std::sqrt(LatticeCase::g * LatticeCase::d);  // sqrt(g <d>), physics.md 5
+double const unit = std::sqrt(LatticeCase::g * LatticeCase::d);  // sqrt(g <d>), docs/physics.md 5
 fs::path const layerProfileDir(fs::path const& root) { return root / "postProcessing" / "layerProfile"; }
 
 TEST(LayerProfile, WritesTheProfileAndRegionsOfTheContract) {
@@ -38,7 +38,7 @@ TEST(LayerProfile, WritesTheProfileAndRegionsOfTheContract) {
     fs::path const folder = layerProfileDir(run.path()) / "0.2";
     EXPECT_FALSE(fs::exists(layerProfileDir(run.path()) / "0.1"));  // -latestTime
 
-    // case-format.md: at least `z zByD phi vx vxNorm region`, in that order.
+    // docs/user/case-format.md: at least `z zByD phi vx vxNorm region`, in that order.
     EXPECT_EQ(header(folder / "profile.dat").rfind("# z zByD phi vx vxNorm region", 0), 0u) << header(folder / "profile.dat");
     auto const table = dem::post::readPlainTable(folder / "profile.dat", "profile.dat");
     ASSERT_EQ(table.rows.size(), 20u);  // nLayers 20

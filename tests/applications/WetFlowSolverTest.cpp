@@ -83,8 +83,8 @@ TEST(WetFlowSolver, HandMadeTwoGrainCaseGivesTheAnalyticRestitution) {
     double const e = -(p.velocity(0, 0) - p.velocity(0, 1)) / v0;
     double const d = 0.8e-3, m = 2600.0 * std::numbers::pi / 6 * d * d * d;
     double const exact = dem::contact::LinearCollision::of(1e6, 0.5, m / 2).restitutionClamped;
-    EXPECT_NEAR(exact, 0.3465, 5e-4);  // physics.md 4.1 table, ss row, clamped
-    EXPECT_NEAR(e, exact, 0.045);      // physics.md 8 item 3: a single collision at dt
+    EXPECT_NEAR(exact, 0.3465, 5e-4);  // docs/physics.md 4.1 table, ss row, clamped
+    EXPECT_NEAR(e, exact, 0.045);      // docs/physics.md 8 item 3: a single collision at dt
     // No lateral drift in a head-on collision, momentum conserved (equal masses).
     EXPECT_NEAR(p.velocity(0, 0) + p.velocity(0, 1), 0.0, 1e-15);
 
@@ -376,7 +376,7 @@ TEST(WetFlowSolver, RestartDropsEnergyRowsAfterTheStartTime) {
 TEST(WetFlowSolver, NumericalFailureStopsWithAReasonAndLeavesNoPartialFolder) {
     TemporaryCase run("failure");
     copyCase(tutorial, run.path());
-    // 5e-6 s is three times the small-small contact time (physics.md 4.1): the grains go through
+    // 5e-6 s is three times the small-small contact time (docs/physics.md 4.1): the grains go through
     // each other in one or two steps.
     std::string control = readText(run.path() / "system" / "controlDict");
     control.replace(control.find("deltaT          1.2e-07;"), std::strlen("deltaT          1.2e-07;"), "deltaT 5e-7;");

@@ -1,5 +1,5 @@
 // Atomic writes: a failed or killed writer never leaves a partial time folder or a half file
-// (case-format.md: "a failed run never leaves a partial time folder behind").
+// (docs/user/case-format.md: "a failed run never leaves a partial time folder behind").
 // Unless a comment says otherwise, each expected value is the one written in the test's own
 // input (dictionary text, folder names, arguments) a few lines above it.
 

@@ -1,4 +1,4 @@
-// The command line of the five applications (case-format.md, "Command line") and guardedMain's
+// The command line of the five applications (docs/user/case-format.md, "Command line") and guardedMain's
 // exit statuses.
 // Unless a comment says otherwise, each expected value is the one written in the test's own
 // input (dictionary text, folder names, arguments) a few lines above it.

@@ -1,5 +1,5 @@
 // Malformed dictionaries: each must fail with one InputError whose message names the file, the
-// line and what was expected (case-format.md: "A bad file gets one clear message naming the
+// line and what was expected (docs/user/case-format.md: "A bad file gets one clear message naming the
 // file, the line and what was expected"). The lines quoted in the expectations are the lines of
 // the offending entries in the texts below.
 

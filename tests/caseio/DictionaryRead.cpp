@@ -1,4 +1,4 @@
-// Reading valid dictionaries: every construct of the syntax (case-format.md, "Dictionaries"),
+// Reading valid dictionaries: every construct of the syntax (docs/user/case-format.md, "Dictionaries"),
 // every typed lookup, defaults, ranges, and the unknown-keyword warning.
 // Unless a comment says otherwise, each expected value is the one written in the test's own
 // input (dictionary text, folder names, arguments) a few lines above it.
@@ -18,7 +18,7 @@ TEST(DictionaryRead, SampleFileWithHeaderAndComments)
 {
     Dictionary const d = Dictionary::read(dataDir / "granularProperties", "constant/granularProperties");
     EXPECT_EQ(d.name(), "constant/granularProperties");
-    // The values of case-format.md's granularProperties (the paper's Table 1).
+    // The values of docs/user/case-format.md's granularProperties (the paper's Table 1).
     EXPECT_EQ(d.scalar("rho"), 2600.0);
     EXPECT_EQ(d.scalar("kn"), 1e6);
     EXPECT_EQ(d.scalar("kt"), 8e5);  // written 8e+05 in the file
@@ -46,7 +46,7 @@ TEST(DictionaryRead, NumbersInEveryForm)
     EXPECT_EQ(d.scalar("c"), 0.5);
     EXPECT_EQ(d.scalar("d"), -3.0);
     EXPECT_EQ(d.scalar("e"), 2.5);
-    EXPECT_EQ(d.scalar("f"), 1.2e-7);  // controlDict's deltaT in case-format.md
+    EXPECT_EQ(d.scalar("f"), 1.2e-7);  // controlDict's deltaT in docs/user/case-format.md
     EXPECT_EQ(d.scalar("g"), 0.5);
     EXPECT_EQ(d.scalar("h"), 5.0);
     EXPECT_EQ(d.scalar("i"), 1e-3);

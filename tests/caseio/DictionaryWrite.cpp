@@ -19,7 +19,7 @@ namespace {
 /// the range, a subnormal, negative zero.
 std::vector<double> const awkwardDoubles = {
     0.1,                                      // not exactly representable
-    1.2e-7,                                   // controlDict's deltaT (case-format.md)
+    1.2e-7,                                   // controlDict's deltaT (docs/user/case-format.md)
     1.0 / 3.0,                                // 17 significant digits needed
     0.1 + 0.2,                                // 0.30000000000000004
     1e-300,

@@ -1,4 +1,4 @@
-// Plain-text tables of the post-processing outputs (case-format.md, "Post-processing outputs").
+// Plain-text tables of the post-processing outputs (docs/user/case-format.md, "Post-processing outputs").
 // Unless a comment says otherwise, each expected value is the one written in the test's own
 // input (dictionary text, folder names, arguments) a few lines above it.
 

@@ -1,5 +1,5 @@
-// Time folder names (OpenFOAM's "general" format, case-format.md "Time folders") and the
-// -time / -latestTime selection (case-format.md "Command line").
+// Time folder names (OpenFOAM's "general" format, docs/user/case-format.md "Time folders") and the
+// -time / -latestTime selection (docs/user/case-format.md "Command line").
 // Unless a comment says otherwise, each expected value is the one written in the test's own
 // input (dictionary text, folder names, arguments) a few lines above it.
 
@@ -14,7 +14,7 @@ namespace {
 
 TEST(TimeName, GeneralFormatWithSixDigits)
 {
-    // The examples of case-format.md, and printf("%g") for the others.
+    // The examples of docs/user/case-format.md, and printf("%g") for the others.
     EXPECT_EQ(timeName(0.0), "0");
     EXPECT_EQ(timeName(-0.0), "0");
     EXPECT_EQ(timeName(0.01), "0.01");
@@ -116,7 +116,7 @@ TEST(TimeSelection, Ranges)
     EXPECT_EQ(select("0.5:"), (Names{"0.5", "1"}));
     EXPECT_EQ(select(":"), available);
     EXPECT_EQ(select("0.15:0.25"), Names{"0.2"});  // ends need not be folders
-    EXPECT_EQ(select("0.01,0.2:0.5"), (Names{"0.01", "0.2", "0.3", "0.5"}));  // case-format.md's form
+    EXPECT_EQ(select("0.01,0.2:0.5"), (Names{"0.01", "0.2", "0.3", "0.5"}));  // docs/user/case-format.md's form
     EXPECT_EQ(select("0.2:0.5,0.3:1"), (Names{"0.2", "0.3", "0.5", "1"}));    // overlaps once
 }
 

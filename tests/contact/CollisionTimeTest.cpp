@@ -1,5 +1,5 @@
 // The analytic binary collision and the explicit stability limits against the tables of
-// physics.md 4.1 and 6.1 (Table 1 parameters of the paper).
+// docs/physics.md 4.1 and 6.1 (Table 1 parameters of the paper).
 
 #include "dem/contact/CollisionTime.hpp"
 
@@ -12,10 +12,10 @@ namespace {
 using dem::contact::LinearCollision;
 using dem::contact::StabilityLimits;
 
-// Table 1 of the paper (physics.md 1).
+// Table 1 of the paper (docs/physics.md 1).
 constexpr double kn = 1e6, kt = 8e5, gammaN = 0.5, gammaT = 0.5, rho = 2600.0, eta = 0.2;
-constexpr double meanDiameter = 1.0667e-3;            // physics.md 1
-constexpr double roughness = 1e-3 * meanDiameter;      // physics.md "Decisions"
+constexpr double meanDiameter = 1.0667e-3;            // docs/physics.md 1
+constexpr double roughness = 1e-3 * meanDiameter;      // docs/physics.md "Decisions"
 
 double mass(double d) { return rho * std::numbers::pi / 6.0 * d * d * d; }
 double effective(double mi, double mj) { return mi * mj / (mi + mj); }
@@ -28,7 +28,7 @@ struct Row41 {
 
 TEST(LinearCollision, MatchesTable41) {
     double const ms = mass(0.8e-3), ml = mass(1.6e-3);
-    // physics.md 4.1 table: t_c (us), e, t_c' (us), e' for ss, sl, ll, 0.8 and 1.6 on a fixed base.
+    // docs/physics.md 4.1 table: t_c (us), e, t_c' (us), e' for ss, sl, ll, 0.8 and 1.6 on a fixed base.
     Row41 const rows[] = {
         {"ss", effective(ms, ms), 2.047e-6, 0.2302, 1.477e-6, 0.3465},
         {"sl", effective(ms, ml), 2.608e-6, 0.3491, 2.071e-6, 0.4335},
@@ -45,7 +45,7 @@ TEST(LinearCollision, MatchesTable41) {
         EXPECT_NEAR(c.contactTimeClamped, r.contactTimeClamped, 1e-9) << r.name;
         EXPECT_NEAR(c.restitutionClamped, r.restitutionClamped, 1e-4) << r.name;
     }
-    // physics.md 4.1 worked example (ss): omega0 = 1.694e6 rad/s, beta = 7.173e5 1/s.
+    // docs/physics.md 4.1 worked example (ss): omega0 = 1.694e6 rad/s, beta = 7.173e5 1/s.
     auto const ss = LinearCollision::of(kn, gammaN, effective(ms, ms));
     EXPECT_NEAR(ss.omega0, 1.694e6, 0.001e6);
     EXPECT_NEAR(ss.beta, 7.173e5, 0.001e5);
@@ -65,7 +65,7 @@ struct Row61 {
 TEST(StabilityLimits, MatchTable61) {
     double const ms = mass(0.8e-3), ml = mass(1.6e-3);
     auto c0 = [](double ri, double rj) { return 1.5 * std::numbers::pi * ri * rj * eta / roughness; };
-    // physics.md 6.1 table, columns ss, sl, ll: 2/omega0; damped normal; 2 m_eff/gamma_n; tangential
+    // docs/physics.md 6.1 table, columns ss, sl, ll: 2/omega0; damped normal; 2 m_eff/gamma_n; tangential
     // with rotation; lubrication at contact with delta_0 = 1e-3 <d>.
     Row61 const rows[] = {
         {"ss", effective(ms, ms), c0(0.4e-3, 0.4e-3), 1.181e-6, 0.782e-6, 1.39e-6, 0.318e-6, 4.93e-6},
@@ -81,7 +81,7 @@ TEST(StabilityLimits, MatchTable61) {
         EXPECT_NEAR(s.tangential, r.tangential, tolerance * r.tangential) << r.name;
         EXPECT_NEAR(s.lubrication, r.lubrication, tolerance * r.lubrication) << r.name;
     }
-    // physics.md 6.1: the binding constraint is the ss tangential mode, dt/dt_crit = 0.378 at dt = 1.2e-7 s.
+    // docs/physics.md 6.1: the binding constraint is the ss tangential mode, dt/dt_crit = 0.378 at dt = 1.2e-7 s.
     auto const ss = StabilityLimits::of(kn, gammaN, kt, gammaT, effective(ms, ms), c0(0.4e-3, 0.4e-3));
     EXPECT_DOUBLE_EQ(ss.binding(), ss.tangential);
     EXPECT_NEAR(1.2e-7 / ss.binding(), 0.378, 0.002);

@@ -1,6 +1,6 @@
-// Static force-law evaluation on prescribed geometry (physics.md 8 item 1: relative 1e-12),
+// Static force-law evaluation on prescribed geometry (docs/physics.md 8 item 1: relative 1e-12),
 // part by part and through the ContactLaw composer, including the bridge hysteresis states
-// (physics.md 3, 4.5.1 and 4.6.1).
+// (docs/physics.md 3, 4.5.1 and 4.6.1).
 
 #include "dem/contact/Laws.hpp"
 #include "dem/contact/PaperLaw.hpp"
@@ -18,16 +18,16 @@ namespace {
 using namespace dem::contact;
 using Eigen::Vector3d;
 
-// Table 1 of the paper (physics.md 1).
+// Table 1 of the paper (docs/physics.md 1).
 constexpr double kn = 1e6, kt = 8e5, gammaN = 0.5, gammaT = 0.5, mu = 0.4, eta = 0.2;
-// physics.md "Decisions": kappa = sigma_c <d> = 117.52 Pa x 1.0667 mm; V_b = (0.1 <d>)^3;
-// delta_0 = 1e-3 <d>; c = 0.9 in lambda (physics.md 2.2).
+// docs/physics.md "Decisions": kappa = sigma_c <d> = 117.52 Pa x 1.0667 mm; V_b = (0.1 <d>)^3;
+// delta_0 = 1e-3 <d>; c = 0.9 in lambda (docs/physics.md 2.2).
 constexpr double meanDiameter = 1.0667e-3;
 constexpr double kappa = 117.52 * meanDiameter;
 constexpr double bridgeVolume = 1.214e-12;
 constexpr double lambdaFactor = 0.9;
 constexpr double roughness = 1e-3 * meanDiameter;
-// physics.md 8 item 1.
+// docs/physics.md 8 item 1.
 constexpr double tolerance = 1e-12;
 
 double relativeError(double a, double b) {
@@ -78,14 +78,14 @@ double capillaryEq3(double gap, double ri, double rj) {
     return 0.0;
 }
 
-/// Eq. 6's coefficient (physics.md 3): c = (3/2) pi R^2 eta / delta_0 at contact,
+/// Eq. 6's coefficient (docs/physics.md 3): c = (3/2) pi R^2 eta / delta_0 at contact,
 /// (3/2) pi R^2 eta / (g + delta_0) for 0 < g <= d_rupt.
 double viscousEq6(double gap, double ri, double rj) {
     double const prefactor = 1.5 * std::numbers::pi * ri * rj * eta;
     return gap <= 0.0 ? prefactor / roughness : prefactor / (gap + roughness);
 }
 
-/// The gap grid of physics.md 4.5.1: from -1e-6 m to 1.2 d_rupt.
+/// The gap grid of docs/physics.md 4.5.1: from -1e-6 m to 1.2 d_rupt.
 std::vector<double> gapGrid() {
     double const dRupt = std::cbrt(bridgeVolume);
     std::vector<double> gaps;
@@ -99,7 +99,7 @@ struct PairSizes {
     char const* name;
     double ri, rj;
 };
-// The paper's two sizes, d = 0.8 and 1.6 mm (physics.md 1).
+// The paper's two sizes, d = 0.8 and 1.6 mm (docs/physics.md 1).
 std::vector<PairSizes> const pairs = {{"ss", 0.4e-3, 0.4e-3}, {"sl", 0.4e-3, 0.8e-3}, {"ll", 0.8e-3, 0.8e-3}};
 
 PairGeometry geometryAt(double gap, double ri, double rj) { return {Vector3d::UnitX(), gap, ri, rj}; }
@@ -111,14 +111,14 @@ TEST(NormalForce, SpringDashpotWhileRepulsive) {
     LinearSpringDashpot const normal{kn, gammaN};
     for (double h : {1e-10, 1e-8, 1e-6}) {
         for (double rate : {-0.5, -0.01, 0.0, 0.5 * kn * h / gammaN}) {
-            double const expected = kn * h - gammaN * rate;  // physics.md 3, f_contact
+            double const expected = kn * h - gammaN * rate;  // docs/physics.md 3, f_contact
             EXPECT_LE(relativeError(normal(h, rate), expected), tolerance) << "h " << h << " rate " << rate;
         }
     }
 }
 
 TEST(NormalForce, ClampedAtZeroWhenTheDashpotPullsHarder) {
-    // physics.md "Decisions": f_contact = max(0, kn h - gammaN dg/dt): zero when kn h < gammaN dg/dt.
+    // docs/physics.md "Decisions": f_contact = max(0, kn h - gammaN dg/dt): zero when kn h < gammaN dg/dt.
     LinearSpringDashpot const normal{kn, gammaN};
     for (double h : {1e-10, 1e-8, 1e-6}) {
         double const threshold = kn * h / gammaN;
@@ -139,7 +139,7 @@ TEST(TangentialForce, SpringAndDashpotBelowTheCap) {
     double const dt = 1.2e-7;
     double const fContact = 10.0;  // far above |f_t*|: no slip
     Vector3d const f1 = tangential(n, vt, fContact, dt, spring);
-    Vector3d const expected1 = -kt * dt * vt - gammaT * vt;  // physics.md 3: delta_t += v_t dt; f* = -kt delta - gt v_t
+    Vector3d const expected1 = -kt * dt * vt - gammaT * vt;  // docs/physics.md 3: delta_t += v_t dt; f* = -kt delta - gt v_t
     EXPECT_LE((f1 - expected1).norm(), tolerance * expected1.norm());
     EXPECT_LE((spring - dt * vt).norm(), tolerance * dt * vt.norm());
     Vector3d const f2 = tangential(n, vt, fContact, dt, spring);
@@ -148,7 +148,7 @@ TEST(TangentialForce, SpringAndDashpotBelowTheCap) {
 }
 
 TEST(TangentialForce, SpringTurnsIntoTheNewTangentPlaneKeepingItsLength) {
-    // physics.md 3: "Re-project onto the current tangent plane and keep its magnitude (rotate with n)."
+    // docs/physics.md 3: "Re-project onto the current tangent plane and keep its magnitude (rotate with n)."
     CoulombSpringDashpot const tangential{kt, gammaT, mu};
     Vector3d const n1 = Vector3d(0.2, -1.0, 0.4).normalized();
     Vector3d const stretch = 3e-9 * Vector3d(1.0, 0.7, -0.3).cross(n1).normalized();
@@ -167,7 +167,7 @@ TEST(TangentialForce, SpringTurnsIntoTheNewTangentPlaneKeepingItsLength) {
 }
 
 TEST(TangentialForce, CoulombCapAndReset) {
-    // physics.md 3: if |f_t*| > mu f_contact, f_t = mu f_contact f_t*/|f_t*| and
+    // docs/physics.md 3: if |f_t*| > mu f_contact, f_t = mu f_contact f_t*/|f_t*| and
     // delta_t = -(f_t + gamma_t v_t)/k_t.
     CoulombSpringDashpot const tangential{kt, gammaT, mu};
     Vector3d const n = Vector3d::UnitZ();
@@ -186,7 +186,7 @@ TEST(TangentialForce, CoulombCapAndReset) {
         // After the reset the trial force of the same step is the capped force.
         EXPECT_LE((-kt * spring - gammaT * vt - f).norm(), tolerance * f.norm()) << fContact;
     }
-    // No repulsive force, no friction (the cap uses f_contact only, physics.md "Decisions").
+    // No repulsive force, no friction (the cap uses f_contact only, docs/physics.md "Decisions").
     Vector3d spring = stretch;
     EXPECT_EQ(tangential(n, vt, 0.0, dt, spring).norm(), 0.0);
 }
@@ -196,22 +196,22 @@ TEST(TangentialForce, CoulombCapAndReset) {
 
 TEST(Capillary, DecayLengthAndRuptureDistanceMatchTable22) {
     auto const c = capillary();
-    // physics.md 2.2 table, lambda column (4 digits: the table used V_b = (0.1 <d>)^3 unrounded,
+    // docs/physics.md 2.2 table, lambda column (4 digits: the table used V_b = (0.1 <d>)^3 unrounded,
     // 1.2137e-12, so the rounding of V_b and of the table allows 3e-4 relative).
     EXPECT_NEAR(c.decayLength(0.4e-3, 0.4e-3), 4.957e-5, 3e-4 * 4.957e-5);  // ss row
     EXPECT_NEAR(c.decayLength(0.4e-3, 0.8e-3), 3.036e-5, 3e-4 * 3.036e-5);  // sl row
     EXPECT_NEAR(c.decayLength(0.8e-3, 0.4e-3), 3.036e-5, 3e-4 * 3.036e-5);  // sl, symmetric
     EXPECT_NEAR(c.decayLength(0.8e-3, 0.8e-3), 3.505e-5, 3e-4 * 3.505e-5);  // ll row
-    // d_rupt = 0.1 <d> = 0.1067 mm (physics.md 0 and 2.2).
+    // d_rupt = 0.1 <d> = 0.1067 mm (docs/physics.md 0 and 2.2).
     EXPECT_NEAR(c.ruptureDistance, 0.1067e-3, 1e-3 * 0.1067e-3);
-    // d_rupt / lambda column of physics.md 2.2: 2.152 / 3.514 / 3.043.
+    // d_rupt / lambda column of docs/physics.md 2.2: 2.152 / 3.514 / 3.043.
     EXPECT_NEAR(c.ruptureDistance / c.decayLength(0.4e-3, 0.4e-3), 2.152, 1e-3);
     EXPECT_NEAR(c.ruptureDistance / c.decayLength(0.4e-3, 0.8e-3), 3.514, 1e-3);
     EXPECT_NEAR(c.ruptureDistance / c.decayLength(0.8e-3, 0.8e-3), 3.043, 1e-3);
 }
 
 TEST(Capillary, ForceOnTheGapGridMatchesEq3) {
-    // physics.md 4.5.1: grid from -1e-6 to 1.2 d_rupt, relative 1e-12, through the part and through
+    // docs/physics.md 4.5.1: grid from -1e-6 to 1.2 d_rupt, relative 1e-12, through the part and through
     // the composer with a bridged pair (the composer gates at d_rupt).
     auto const part = capillary();
     auto const law = makeLaw<CapillaryContact>();
@@ -234,7 +234,7 @@ TEST(Capillary, ForceOnTheGapGridMatchesEq3) {
 }
 
 TEST(Capillary, ContinuousAtContact) {
-    // physics.md 3 continuity table: f_c = -kappa R from both sides of g = 0.
+    // docs/physics.md 3 continuity table: f_c = -kappa R from both sides of g = 0.
     auto const part = capillary();
     for (auto const& pair : pairs) {
         double const atContact = -kappa * std::sqrt(pair.ri * pair.rj);
@@ -242,7 +242,7 @@ TEST(Capillary, ContinuousAtContact) {
         EXPECT_LE(relativeError(part(-1e-15, pair.ri, pair.rj), atContact), tolerance) << pair.name;
         EXPECT_LE(relativeError(part(1e-18, pair.ri, pair.rj), atContact), tolerance) << pair.name;
     }
-    // physics.md 2.1: f_c0 = kappa R = 5.01e-5 N (ss), 7.09e-5 (sl), 1.00e-4 (ll).
+    // docs/physics.md 2.1: f_c0 = kappa R = 5.01e-5 N (ss), 7.09e-5 (sl), 1.00e-4 (ll).
     EXPECT_NEAR(-part(0.0, 0.4e-3, 0.4e-3), 5.01e-5, 0.01e-5);
     EXPECT_NEAR(-part(0.0, 0.4e-3, 0.8e-3), 7.09e-5, 0.01e-5);
     EXPECT_NEAR(-part(0.0, 0.8e-3, 0.8e-3), 1.00e-4, 0.01e-4);
@@ -255,7 +255,7 @@ TEST(Viscous, CoefficientOnTheGapGridMatchesEq6) {
             if (gap > std::cbrt(bridgeVolume)) continue;  // beyond d_rupt the composer gates it off
             double const expected = viscousEq6(gap, pair.ri, pair.rj);
             EXPECT_LE(relativeError(viscous.coefficient(gap, pair.ri, pair.rj), expected), tolerance) << pair.name << " g " << gap;
-            // f_v = -c(g) dg/dt: it opposes the normal motion (physics.md 3, "Sign").
+            // f_v = -c(g) dg/dt: it opposes the normal motion (docs/physics.md 3, "Sign").
             EXPECT_LE(relativeError(viscous(gap, 0.3, pair.ri, pair.rj), -0.3 * expected), tolerance);
             EXPECT_LE(relativeError(viscous(gap, -0.3, pair.ri, pair.rj), 0.3 * expected), tolerance);
         }
@@ -263,7 +263,7 @@ TEST(Viscous, CoefficientOnTheGapGridMatchesEq6) {
 }
 
 TEST(Viscous, BranchesMeetAtContact) {
-    // physics.md 3 continuity table: both branches give (3/2) pi R^2 eta / delta_0 at g = 0.
+    // docs/physics.md 3 continuity table: both branches give (3/2) pi R^2 eta / delta_0 at g = 0.
     BridgeViscous const viscous{eta, roughness};
     for (auto const& pair : pairs) {
         double const atContact = 1.5 * std::numbers::pi * pair.ri * pair.rj * eta / roughness;
@@ -271,7 +271,7 @@ TEST(Viscous, BranchesMeetAtContact) {
         EXPECT_LE(relativeError(viscous.coefficient(-1e-9, pair.ri, pair.rj), atContact), tolerance);
         EXPECT_LE(relativeError(viscous.coefficient(1e-20, pair.ri, pair.rj), atContact), tolerance);
     }
-    // physics.md 2.3 table: c0 = 0.141 (ss), 0.283 (sl), 0.565 (ll) N s/m.
+    // docs/physics.md 2.3 table: c0 = 0.141 (ss), 0.283 (sl), 0.565 (ll) N s/m.
     EXPECT_NEAR(viscous.coefficient(0.0, 0.4e-3, 0.4e-3), 0.141, 0.001);
     EXPECT_NEAR(viscous.coefficient(0.0, 0.4e-3, 0.8e-3), 0.283, 0.001);
     EXPECT_NEAR(viscous.coefficient(0.0, 0.8e-3, 0.8e-3), 0.565, 0.001);
@@ -281,7 +281,7 @@ TEST(Viscous, BranchesMeetAtContact) {
 // The composer: bridge hysteresis, dry contact, contact end.
 
 TEST(ContactLaw, BridgeHysteresis) {
-    // physics.md 3 "Bridge state" and 4.5.1: approaching from g > 0 without a prior contact gives
+    // docs/physics.md 3 "Bridge state" and 4.5.1: approaching from g > 0 without a prior contact gives
     // f_c = f_v = 0; after touching the bridge persists up to d_rupt and then disappears; it
     // re-forms only on the next contact.
     auto const law = makeLaw<WetContact>();
@@ -341,14 +341,14 @@ TEST(ContactLaw, DryContactIgnoresEverythingBeyondContact) {
         EXPECT_EQ(f.contactForce, 0.0);
         EXPECT_EQ(f.tangential.norm(), 0.0);
         EXPECT_EQ(state.contact, 0);
-        EXPECT_EQ(state.tangentialSpring.norm(), 0.0);  // physics.md 3: when h = 0, delta_t = 0
+        EXPECT_EQ(state.tangentialSpring.norm(), 0.0);  // docs/physics.md 3: when h = 0, delta_t = 0
         EXPECT_FALSE(law.interacts(gap, state));
     }
     EXPECT_TRUE(law.interacts(-1e-9, state));
 }
 
 TEST(ContactLaw, ContactEndResetsTheSpring) {
-    // physics.md 3: "When h = 0, delta_t = 0 and f_t = 0", also for a bridged wet pair.
+    // docs/physics.md 3: "When h = 0, delta_t = 0 and f_t = 0", also for a bridged wet pair.
     auto const law = makeLaw<WetContact>();
     PairState state;
     Vector3d const vt(0, 0.01, 0);
@@ -364,7 +364,7 @@ TEST(ContactLaw, ContactEndResetsTheSpring) {
 }
 
 TEST(ContactLaw, FrictionCapUsesTheRepulsiveForceOnly) {
-    // physics.md "Decisions" and 3: |f_t| <= mu f_contact, not mu (f_contact + kappa R).
+    // docs/physics.md "Decisions" and 3: |f_t| <= mu f_contact, not mu (f_contact + kappa R).
     auto const law = makeLaw<WetContact>();
     PairState state;
     double const h = 1e-9, ri = 0.4e-3;

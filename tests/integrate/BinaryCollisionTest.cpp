@@ -1,6 +1,6 @@
 // Binary normal collisions of the linear spring-dashpot, clamped at zero, against the analytic
-// restitution and contact time of physics.md 4.1, with both damping velocities of the integrator
-// (physics.md 6.3), and the undamped collision (physics.md 4.1 "Undamped", 8 item 2).
+// restitution and contact time of docs/physics.md 4.1, with both damping velocities of the integrator
+// (docs/physics.md 6.3), and the undamped collision (docs/physics.md 4.1 "Undamped", 8 item 2).
 
 #include "PairTestSupport.hpp"
 
@@ -20,8 +20,8 @@ using namespace dem;
 using namespace dem::test;
 using integrate::DampingVelocity;
 
-constexpr double approachSpeed = 0.1;  // [m/s], the 1D test of physics.md 4 (introduction)
-constexpr int phases = 40;             // onset phases within a step (physics.md 4 introduction)
+constexpr double approachSpeed = 0.1;  // [m/s], the 1D test of docs/physics.md 4 (introduction)
+constexpr int phases = 40;             // onset phases within a step (docs/physics.md 4 introduction)
 
 struct CollisionResult {
     double restitution;
@@ -85,14 +85,14 @@ struct PairCase {
     char const* name;
     double di, dj;
     bool fixedJ;
-    double tableRestitution;  // e' of physics.md 4.1 table
-    double tableContactTime;  // t_c' of physics.md 4.1 table [s]
+    double tableRestitution;  // e' of docs/physics.md 4.1 table
+    double tableContactTime;  // t_c' of docs/physics.md 4.1 table [s]
 };
 
 /// gtest and ctest name a case by its pair.
 void PrintTo(PairCase const& c, std::ostream* os) { *os << c.name; }
 
-// physics.md 4.1 table, clamped columns e' and t_c'.
+// docs/physics.md 4.1 table, clamped columns e' and t_c'.
 PairCase const pairCases[] = {
     {"ss", smallDiameter, smallDiameter, false, 0.3465, 1.477e-6},
     {"sl", smallDiameter, largeDiameter, false, 0.4335, 2.071e-6},
@@ -106,7 +106,7 @@ class DampedCollision : public ::testing::TestWithParam<PairCase> {};
 TEST_P(DampedCollision, RestitutionAndContactTime) {
     auto const& c = GetParam();
     auto const exact = contact::LinearCollision::of(kn, gammaN, effectiveMass(c.di, c.dj, c.fixedJ));
-    // The analytic reference against physics.md 4.1's table (4 digits, one unit of the last).
+    // The analytic reference against docs/physics.md 4.1's table (4 digits, one unit of the last).
     EXPECT_NEAR(exact.restitutionClamped, c.tableRestitution, 1e-4);
     EXPECT_NEAR(exact.contactTimeClamped, c.tableContactTime, 1e-9);
     auto const law = dryLaw();
@@ -120,7 +120,7 @@ TEST_P(DampedCollision, RestitutionAndContactTime) {
                     c.name, lagged ? "lagged" : "predicted", exact.restitutionClamped, atDt.meanError, atDt.worstError,
                     atDt.meanContactTime / dt0, atDt.worstContactTime / dt0, atDt8.meanError, atDt8.worstError,
                     atDt8.meanContactTime / (dt0 / 8), atDt8.worstContactTime / (dt0 / 8));
-        // physics.md 4.1 "Damped" and 8 item 3: single collision within 0.045; phase-mean bias within
+        // docs/physics.md 4.1 "Damped" and 8 item 3: single collision within 0.045; phase-mean bias within
         // 0.02 (lagged) or 0.01 (predicted); within 0.004 at dt/8; contact time within +-1 dt.
         EXPECT_LE(atDt.worstError, 0.045) << c.name;
         EXPECT_LE(std::abs(atDt.meanError), lagged ? 0.02 : 0.01) << c.name;
@@ -161,7 +161,7 @@ std::vector<double> biasByHalving(DampingVelocity damping, int levels) {
 }
 
 TEST(DampedCollisionConvergence, PredictedDampingVelocityIsSecondOrder) {
-    // physics.md 6.3 and 4.1: with the predicted v_{n+1} the mean bias shrinks about 4x per halving.
+    // docs/physics.md 6.3 and 4.1: with the predicted v_{n+1} the mean bias shrinks about 4x per halving.
     auto const bias = biasByHalving(DampingVelocity::predicted, 4);
     for (std::size_t k = 0; k + 1 < bias.size(); ++k) {
         double const ratio = bias[k] / bias[k + 1];
@@ -173,7 +173,7 @@ TEST(DampedCollisionConvergence, PredictedDampingVelocityIsSecondOrder) {
 }
 
 TEST(DampedCollisionConvergence, LaggedDampingVelocityIsFirstOrder) {
-    // physics.md 6.3 and 4.1: with the half-step velocity the mean bias halves per halving.
+    // docs/physics.md 6.3 and 4.1: with the half-step velocity the mean bias halves per halving.
     auto const bias = biasByHalving(DampingVelocity::lagged, 4);
     for (std::size_t k = 0; k + 1 < bias.size(); ++k) {
         double const ratio = bias[k] / bias[k + 1];
@@ -185,7 +185,7 @@ TEST(DampedCollisionConvergence, LaggedDampingVelocityIsFirstOrder) {
 }
 
 TEST(UndampedCollision, RestitutionIsOneToSecondOrder) {
-    // physics.md 4.1 "Undamped" and 8 item 2: |e - 1| <= 5e-3 per collision at dt, phase-mean
+    // docs/physics.md 4.1 "Undamped" and 8 item 2: |e - 1| <= 5e-3 per collision at dt, phase-mean
     // <= 1e-4, and the worst-phase error of order 2 (here: a fit over dt .. dt/16 between 1.6 and 2.6).
     auto const law = dryLaw(0.0);
     double const tc = contact::LinearCollision::of(kn, 0.0, effectiveMass(smallDiameter, smallDiameter, false))
@@ -204,7 +204,7 @@ TEST(UndampedCollision, RestitutionIsOneToSecondOrder) {
         logDt.push_back(std::log(dt));
         logWorst.push_back(std::log(s.worstError));
     }
-    // Least-squares slope of log(worst error) against log(dt) (physics.md 6b protocol).
+    // Least-squares slope of log(worst error) against log(dt) (docs/physics.md 6b protocol).
     double const n = static_cast<double>(logDt.size());
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     for (std::size_t k = 0; k < logDt.size(); ++k) {

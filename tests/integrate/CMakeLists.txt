@@ -1,4 +1,4 @@
-# Two-grain and one-grain scenes integrated in time against analytic results (physics.md 4, 8).
+# Two-grain and one-grain scenes integrated in time against analytic results (docs/physics.md 4, 8).
 foreach(name BinaryCollisionTest ObliqueImpactTest InclineTest LiquidBridgeTest VelocityVerletBlocksTest)
   dem_add_test(integrate ${name} dem::solver)
 endforeach()

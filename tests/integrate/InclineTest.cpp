@@ -1,4 +1,4 @@
-// A sphere on an inclined flat frictional wall (physics.md 4.3 and 8 items 6-7). The "wall" is a
+// A sphere on an inclined flat frictional wall (docs/physics.md 4.3 and 8 items 6-7). The "wall" is a
 // fixed grain of radius 1 m under the 0.8 mm sphere, and the incline is made by tilting gravity
 // (boundary::Gravity::inclined): the incline normal is then z, and over the few tenths of a
 // millimetre the sphere travels here the big grain's surface departs from its tangent plane by
@@ -77,7 +77,7 @@ Run slide(double alphaDegrees, bool locked, double t1, double t2) {
 }
 
 TEST(Incline, FreeSphereRollsAtFiveSeventhsGSinAlpha) {
-    // physics.md 4.3a: for alpha < 54.46 deg it rolls without slip at a = (5/7) g sin(alpha):
+    // docs/physics.md 4.3a: for alpha < 54.46 deg it rolls without slip at a = (5/7) g sin(alpha):
     // 2.397 m/s^2 at 20 deg, 2.961 at 25 deg; 0.5 % after the initial contact transient.
     for (double alpha : {20.0, 25.0}) {
         double const expected = 5.0 / 7.0 * g * std::sin(radians(alpha));
@@ -88,12 +88,12 @@ TEST(Incline, FreeSphereRollsAtFiveSeventhsGSinAlpha) {
         EXPECT_NEAR(r.acceleration, expected, 0.005 * expected) << alpha;
         EXPECT_LT(r.worstCapRatio, 1.0) << "rolling without slip stays below the cap, " << alpha;
     }
-    EXPECT_NEAR(5.0 / 7.0 * g * std::sin(radians(20.0)), 2.397, 0.001);  // physics.md 4.3a
+    EXPECT_NEAR(5.0 / 7.0 * g * std::sin(radians(20.0)), 2.397, 0.001);  // docs/physics.md 4.3a
     EXPECT_NEAR(5.0 / 7.0 * g * std::sin(radians(25.0)), 2.961, 0.001);
 }
 
 TEST(Incline, LockedSphereRestsBelowTheFrictionAngle) {
-    // physics.md 4.3b: at rest for tan(alpha) < mu (alpha < 21.80 deg); drift < 1e-9 m in 1 s at
+    // docs/physics.md 4.3b: at rest for tan(alpha) < mu (alpha < 21.80 deg); drift < 1e-9 m in 1 s at
     // 20 deg. This run lasts 0.05 s (after a 1 ms transient), so the bound scaled to its length is
     // 0.05 x 1e-9 m = 5e-11 m. The static spring is m g sin(alpha)/k_t = 2.9e-12 m and stays
     // below the cap mu f_contact / k_t.
@@ -104,13 +104,13 @@ TEST(Incline, LockedSphereRestsBelowTheFrictionAngle) {
                 "(m g sin/k_t %.4e), |f_t|/(mu f_c) <= %.4f\n",
                 r.drift, t2 - t1, r.speedChange, r.spring, staticSpring, r.worstCapRatio);
     EXPECT_LT(r.drift, 1e-9 * (t2 - t1) / 1.0);
-    EXPECT_NEAR(staticSpring, 2.9e-12, 0.05e-12);  // physics.md 4.3b
+    EXPECT_NEAR(staticSpring, 2.9e-12, 0.05e-12);  // docs/physics.md 4.3b
     EXPECT_NEAR(r.spring, staticSpring, 0.01 * staticSpring);
     EXPECT_LT(r.worstCapRatio, 1.0);
 }
 
 TEST(Incline, LockedSphereSlidesAboveTheFrictionAngle) {
-    // physics.md 4.3b: a = g (sin(alpha) - mu cos(alpha)) = 0.5895 m/s^2 at 25 deg, 0.5 %.
+    // docs/physics.md 4.3b: a = g (sin(alpha) - mu cos(alpha)) = 0.5895 m/s^2 at 25 deg, 0.5 %.
     double const expected = g * (std::sin(radians(25.0)) - mu * std::cos(radians(25.0)));
     EXPECT_NEAR(expected, 0.5895, 0.0001);
     auto const r = slide(25.0, true, 1e-3, 8e-3);

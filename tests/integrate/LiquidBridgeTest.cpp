@@ -1,6 +1,6 @@
 // Two grains joined by a liquid bridge, integrated in time, against the closed forms of
-// physics.md 4.5 (capillary equilibrium and pull-apart energy) and 4.6.2 (viscous separation);
-// physics.md 8 items 10-12.
+// docs/physics.md 4.5 (capillary equilibrium and pull-apart energy) and 4.6.2 (viscous separation);
+// docs/physics.md 8 items 10-12.
 
 #include "PairTestSupport.hpp"
 
@@ -19,21 +19,21 @@ using namespace dem::test;
 struct PairCase {
     char const* name;
     double di, dj;
-    double tableWork;    ///< W_cap of physics.md 2.2 [J]
-    double tableEscape;  ///< sqrt(2 W_cap / m_eff) of physics.md 2.2 [m/s]
+    double tableWork;    ///< W_cap of docs/physics.md 2.2 [J]
+    double tableEscape;  ///< sqrt(2 W_cap / m_eff) of docs/physics.md 2.2 [m/s]
 };
 
 /// gtest and ctest name a case by its pair.
 void PrintTo(PairCase const& c, std::ostream* os) { *os << c.name; }
 
-// physics.md 2.2 table (W_cap column) and the escape speeds below it.
+// docs/physics.md 2.2 table (W_cap column) and the escape speeds below it.
 PairCase const pairCases[] = {
     {"ss", smallDiameter, smallDiameter, 2.197e-9, 0.112},
     {"sl", smallDiameter, largeDiameter, 2.089e-9, 0.082},
     {"ll", largeDiameter, largeDiameter, 3.348e-9, 0.049},
 };
 
-/// W_cap = kappa R lambda (1 - exp(-d_rupt/lambda)) (physics.md 2.2), from the library's lambda.
+/// W_cap = kappa R lambda (1 - exp(-d_rupt/lambda)) (docs/physics.md 2.2), from the library's lambda.
 double capillaryWork(double di, double dj) {
     auto const c = capillaryPart();
     double const lambda = c.decayLength(di / 2, dj / 2);
@@ -55,7 +55,7 @@ solver::Scene separatingPair(double di, double dj, double v0) {
 double separationSpeed(ParticleArrays const& p) { return p.velocity(0, 1) - p.velocity(0, 0); }
 
 // ---------------------------------------------------------------------------------------------
-// physics.md 4.5.3: equilibrium overlap kappa R / k_n.
+// docs/physics.md 4.5.3: equilibrium overlap kappa R / k_n.
 
 template <class Law>
 double equilibriumOverlap(Law const& law, double d) {
@@ -68,7 +68,7 @@ double equilibriumOverlap(Law const& law, double d) {
 }
 
 TEST(LiquidBridge, EquilibriumOverlapIsKappaROverKn) {
-    // physics.md 4.5.3: two touching grains in zero gravity relax to h = kappa R / k_n
+    // docs/physics.md 4.5.3: two touching grains in zero gravity relax to h = kappa R / k_n
     // (5.0e-11 m for ss), 1 %; with and without the bridge's viscosity.
     double const expectedSs = kappa * smallDiameter / 2 / kn;
     EXPECT_NEAR(expectedSs, 5.0e-11, 0.05e-11);
@@ -84,7 +84,7 @@ TEST(LiquidBridge, EquilibriumOverlapIsKappaROverKn) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// physics.md 4.5.2: pull-apart energy, viscous force off.
+// docs/physics.md 4.5.2: pull-apart energy, viscous force off.
 
 class PullApart : public ::testing::TestWithParam<PairCase> {};
 
@@ -93,11 +93,11 @@ TEST_P(PullApart, FinalSpeedFromTheCapillaryWork) {
     double const work = capillaryWork(c.di, c.dj);
     double const mEff = effectiveMass(c.di, c.dj, false);
     double const escape = std::sqrt(2.0 * work / mEff);
-    // The closed form against physics.md 2.2's table (4 and 3 digits).
+    // The closed form against docs/physics.md 2.2's table (4 and 3 digits).
     EXPECT_NEAR(work, c.tableWork, 1e-3 * c.tableWork) << c.name;
     EXPECT_NEAR(escape, c.tableEscape, 1e-3) << c.name;
 
-    // Above the escape speed: v_f^2 = v0^2 - 2 W_cap / m_eff within 1 % (physics.md 4.5.2).
+    // Above the escape speed: v_f^2 = v0^2 - 2 W_cap / m_eff within 1 % (docs/physics.md 4.5.2).
     double const v0 = 1.5 * escape;
     solver::Scene scene = separatingPair(c.di, c.dj, v0);
     auto& p = scene.particles;
@@ -140,7 +140,7 @@ INSTANTIATE_TEST_SUITE_P(Table22, PullApart, ::testing::ValuesIn(pairCases),
                          [](auto const& test) { return std::string(test.param.name); });
 
 // ---------------------------------------------------------------------------------------------
-// physics.md 4.6.2: viscous separation with f_c off (kappa = 0), v(g) = v0 - C ln(1 + g/delta_0)/m_eff,
+// docs/physics.md 4.6.2: viscous separation with f_c off (kappa = 0), v(g) = v0 - C ln(1 + g/delta_0)/m_eff,
 // C = (3/2) pi R^2 eta.
 
 struct ViscousRun {
@@ -177,8 +177,8 @@ ViscousRun viscousSeparation(double di, double dj, double v0, int maxSteps, doub
 }
 
 TEST(ViscousSeparation, VelocityFollowsTheLogLaw) {
-    // physics.md 4.6.2: 0.5 % at dt. Escape needs v0 > J_v/m_eff = 2.00 m/s (ss), 1.00 m/s (ll)
-    // (physics.md 2.4 table, delta_0 = 1e-3 <d>).
+    // docs/physics.md 4.6.2: 0.5 % at dt. Escape needs v0 > J_v/m_eff = 2.00 m/s (ss), 1.00 m/s (ll)
+    // (docs/physics.md 2.4 table, delta_0 = 1e-3 <d>).
     double const dRupt = capillaryPart().ruptureDistance;
     for (auto const& c : {pairCases[0], pairCases[2]}) {
         double const mEff = effectiveMass(c.di, c.dj, false);
@@ -198,7 +198,7 @@ TEST(ViscousSeparation, VelocityFollowsTheLogLaw) {
 }
 
 TEST(ViscousSeparation, SlowPairStopsAtTheLogLawGap) {
-    // physics.md 4.6.2: below the escape speed the pair stops at g* = delta_0 [exp(m_eff v0 / C) - 1].
+    // docs/physics.md 4.6.2: below the escape speed the pair stops at g* = delta_0 [exp(m_eff v0 / C) - 1].
     for (auto const& c : {pairCases[0], pairCases[2]}) {
         double const mEff = effectiveMass(c.di, c.dj, false);
         double const strength = 1.5 * std::numbers::pi * (c.di / 2) * (c.dj / 2) * eta;
@@ -216,7 +216,7 @@ TEST(ViscousSeparation, SlowPairStopsAtTheLogLawGap) {
 }
 
 TEST(ViscousSeparation, SecondOrderWithThePredictedVelocityFirstWithTheLagged) {
-    // physics.md 4.6.2 and 6.3: the bridge force is smooth inside the bridge range, so the error of
+    // docs/physics.md 4.6.2 and 6.3: the bridge force is smooth inside the bridge range, so the error of
     // v(g) is second order with the velocity predictor and first order with the lagged velocity
     // (ss pair escaping at 1.5 x 2.00 m/s; the worst error over the run, per halving of dt).
     using integrate::DampingVelocity;

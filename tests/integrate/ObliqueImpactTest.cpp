@@ -1,6 +1,6 @@
-// Oblique collisions with friction: conservation of linear and angular momentum (physics.md 4.1
+// Oblique collisions with friction: conservation of linear and angular momentum (docs/physics.md 4.1
 // "Momentum conservation" and 8 item 4) and the gross-sliding impulse ratio with the Coulomb cap
-// at every step (physics.md 4.2 and 8 item 5).
+// at every step (docs/physics.md 4.2 and 8 item 5).
 
 #include "PairTestSupport.hpp"
 
@@ -79,8 +79,8 @@ void checkMomentumConserved(Law const& law, char const* name) {
     EXPECT_GT((p.angularVelocity.col(0) - Vector3d(120.0, -40.0, 75.0)).norm(), 1.0) << name;
     std::printf("[ measured ] %s: worst relative change of linear momentum %.2e, of angular momentum %.2e\n", name,
                 worstLinear, worstAngular);
-    EXPECT_LE(worstLinear, 1e-14) << name;   // physics.md 8 item 4
-    EXPECT_LE(worstAngular, 1e-12) << name;  // physics.md 8 item 4, common contact point
+    EXPECT_LE(worstLinear, 1e-14) << name;   // docs/physics.md 8 item 4
+    EXPECT_LE(worstAngular, 1e-12) << name;  // docs/physics.md 8 item 4, common contact point
 }
 
 TEST(Momentum, ConservedInAnObliqueDryCollision) { checkMomentumConserved(dryLaw(), "dry"); }
@@ -140,7 +140,7 @@ Impulses obliqueImpact(double approach, double slip) {
 }
 
 TEST(ObliqueImpact, GrossSlidingImpulseRatioIsMu) {
-    // physics.md 4.2: gross sliding when v_slip/v_n >= (7/2) mu (1 + e) (1.885 ss clamped); at
+    // docs/physics.md 4.2: gross sliding when v_slip/v_n >= (7/2) mu (1 + e) (1.885 ss clamped); at
     // v_slip/v_n = 5, J_t/J_n = mu within 1 %, the relative tangential velocity changes by
     // mu (1 + e) v_n, and |f_t| <= mu f_contact at every step (relative slack 1e-12).
     double const approach = 0.1;
@@ -161,7 +161,7 @@ TEST(ObliqueImpact, GrossSlidingImpulseRatioIsMu) {
 }
 
 TEST(ObliqueImpact, BelowTheThresholdTheContactSticks) {
-    // physics.md 4.2 test 3: below (7/2) mu (1 + e) the impulse ratio stays below mu.
+    // docs/physics.md 4.2 test 3: below (7/2) mu (1 + e) the impulse ratio stays below mu.
     double const approach = 0.1;
     auto const r = obliqueImpact(approach, 1.0 * approach);
     ASSERT_GT(r.contactSteps, 5);

@@ -11,20 +11,20 @@
 
 namespace dem::test {
 
-// Table 1 of the paper (physics.md 1).
+// Table 1 of the paper (docs/physics.md 1).
 inline constexpr double kn = 1e6, kt = 8e5, gammaN = 0.5, gammaT = 0.5, mu = 0.4, rho = 2600.0, eta = 0.2;
 inline constexpr double dt0 = 1.2e-7;  // [s]
 inline constexpr double smallDiameter = 0.8e-3, largeDiameter = 1.6e-3;
-// physics.md "Decisions": kappa = sigma_c <d>, V_b = (0.1 <d>)^3, delta_0 = 1e-3 <d>, c = 0.9 (2.2).
+// docs/physics.md "Decisions": kappa = sigma_c <d>, V_b = (0.1 <d>)^3, delta_0 = 1e-3 <d>, c = 0.9 (2.2).
 inline constexpr double meanDiameter = 1.0667e-3;
 inline constexpr double kappa = 117.52 * meanDiameter;
 inline constexpr double bridgeVolume = 1.214e-12;
 inline constexpr double roughness = 1e-3 * meanDiameter;
 
-inline double grainMass(double d) { return rho * std::numbers::pi / 6.0 * d * d * d; }  // physics.md 1
+inline double grainMass(double d) { return rho * std::numbers::pi / 6.0 * d * d * d; }  // docs/physics.md 1
 inline double effectiveMass(double di, double dj, bool fixedJ) {
     double const mi = grainMass(di), mj = grainMass(dj);
-    return fixedJ ? mi : mi * mj / (mi + mj);  // against a fixed grain m_eff = m (physics.md 1)
+    return fixedJ ? mi : mi * mj / (mi + mj);  // against a fixed grain m_eff = m (docs/physics.md 1)
 }
 
 inline contact::DryContact dryLaw(double damping = gammaN, double friction = mu) {
@@ -52,7 +52,7 @@ inline contact::CapillaryContact capillaryLaw(double damping = gammaN) {
     return law;
 }
 
-/// The paper's wet law; cohesion = 0 switches the capillary force off (physics.md 4.6.2).
+/// The paper's wet law; cohesion = 0 switches the capillary force off (docs/physics.md 4.6.2).
 inline contact::WetContact wetLaw(double cohesion = kappa, double viscosity = eta) {
     contact::WetContact law{};
     law.normal = {kn, gammaN};

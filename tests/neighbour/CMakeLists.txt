@@ -1,5 +1,5 @@
 # The neighbour list against a brute-force oracle, its pair state, and the pair loop's invariance
-# under reordering (architecture.md "Cabana / HOOMD tests").
+# under reordering (docs/developer/testing.md, "Oracles and invariances").
 foreach(name VerletListTest ReorderInvarianceTest ThreadedPairLoopTest PairLoopOracleTest)
   dem_add_test(neighbour ${name} dem::solver)
 endforeach()

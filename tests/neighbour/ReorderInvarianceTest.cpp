@@ -1,5 +1,5 @@
-// Forces do not depend on the order of the grains in memory (architecture.md, "Cabana / HOOMD
-// tests"): a random wet configuration with many contacts and bridges, in a periodic box, gives
+// Forces do not depend on the order of the grains in memory (docs/developer/testing.md,
+// "Oracles and invariances"): a random wet configuration with many contacts and bridges, in a periodic box, gives
 // the same force and torque on every grain id, to 1e-12 relative, in two orderings; also when the
 // contact history (springs, bridges) is carried from one ordering to the other by a rebuild.
 
@@ -21,11 +21,11 @@ using namespace dem;
 using neighbour::VerletList;
 using Eigen::Vector3d;
 
-constexpr double dt = 1.2e-7;     // physics.md 1 (Table 1)
-constexpr double skin = 0.05e-3;  // physics.md 7.3 item 4
+constexpr double dt = 1.2e-7;     // docs/physics.md 1 (Table 1)
+constexpr double skin = 0.05e-3;  // docs/physics.md 7.3 item 4
 
 contact::WetContact paperLaw() {
-    // Table 1 (physics.md 1) with the defaults of physics.md "Decisions".
+    // Table 1 (docs/physics.md 1) with the defaults of docs/physics.md "Decisions".
     contact::WetContact law{};
     law.normal = {1e6, 0.5};
     law.tangential = {8e5, 0.5, 0.4};

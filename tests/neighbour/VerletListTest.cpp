@@ -1,6 +1,6 @@
-// The Verlet list against a brute-force N^2 oracle with periodic images (architecture.md, "Cabana /
-// HOOMD tests"), its rebuild criterion, and the carry-over of pair state (springs, bridges) by
-// grain id across rebuilds, reordering and restarts (physics.md 7.3 items 4-5).
+// The Verlet list against a brute-force N^2 oracle with periodic images (docs/developer/testing.md,
+// "Oracles and invariances"), its rebuild criterion, and the carry-over of pair state (springs, bridges) by
+// grain id across rebuilds, reordering and restarts (docs/physics.md 7.3 items 4-5).
 
 #include "dem/contact/Laws.hpp"
 #include "dem/neighbour/PairLoop.hpp"
@@ -24,8 +24,8 @@ using namespace dem;
 using neighbour::VerletList;
 using Eigen::Vector3d;
 
-// physics.md 1: d = 0.8 and 1.6 mm; physics.md 0: d_rupt = 0.1 <d> = 0.1067 mm;
-// physics.md 7.3 item 4: skin 0.05 mm.
+// docs/physics.md 1: d = 0.8 and 1.6 mm; docs/physics.md 0: d_rupt = 0.1 <d> = 0.1067 mm;
+// docs/physics.md 7.3 item 4: skin 0.05 mm.
 constexpr double smallRadius = 0.4e-3, largeRadius = 0.8e-3;
 constexpr double reach = 0.1067e-3, skin = 0.05e-3;
 constexpr double cellSize = 2 * largeRadius + reach + skin;  // the list's cell size
@@ -420,7 +420,7 @@ TEST(VerletList, SeededHistoryFollowsTheIdsOfEachContact) {
 }
 
 // -----------------------------------------------------------------------------------------------
-// The pair loop's handling of the bridge state (physics.md 3, "Bridge state").
+// The pair loop's handling of the bridge state (docs/physics.md 3, "Bridge state").
 
 TEST(PairLoop, BridgeStateThroughTheListedPair) {
     contact::WetContact law{};

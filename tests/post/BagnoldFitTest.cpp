@@ -1,4 +1,4 @@
-// The Bagnold fit (BagnoldFit.hpp) on hand-made profiles with known answers (physics.md 4.7).
+// The Bagnold fit (BagnoldFit.hpp) on hand-made profiles with known answers (docs/physics.md 4.7).
 
 #include "dem/post/BagnoldFit.hpp"
 

@@ -1,4 +1,4 @@
-// The solid-like / fluid-like boundary by the paper's 5 % rule (section 3.1; physics.md 4.9.2;
+// The solid-like / fluid-like boundary by the paper's 5 % rule (section 3.1; docs/physics.md 4.9.2;
 // SolidFluidBoundary.hpp): prescribed velocity profiles put the boundary where the rule says.
 
 #include "Lattice.hpp"
@@ -104,7 +104,7 @@ TEST(SolidFluidBoundary, GrainsMovingAsAPlugOverShearGiveTheBoundaryThroughTheWh
     for (int k = 0; k < 20; ++k) {
         EXPECT_NEAR(f.layers[static_cast<std::size_t>(k)].velocity.x(), v[static_cast<std::size_t>(k)], 1e-9) << k;
     }
-    EXPECT_NEAR(f.surfaceVelocityNorm(), 0.4 / std::sqrt(g * d), 1e-9);  // physics.md 5: v / sqrt(g <d>)
+    EXPECT_NEAR(f.surfaceVelocityNorm(), 0.4 / std::sqrt(g * d), 1e-9);  // docs/physics.md 5: v / sqrt(g <d>)
     // Every grain of a layer moves alike: no granular temperature.
     EXPECT_NEAR(f.layers[10].temperature, 0.0, 1e-15);
 }

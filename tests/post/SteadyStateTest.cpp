@@ -1,4 +1,4 @@
-// Steady-state detection (SteadyState.hpp) on hand-made series with known answers (physics.md 7.1).
+// Steady-state detection (SteadyState.hpp) on hand-made series with known answers (docs/physics.md 7.1).
 
 #include "dem/post/SteadyState.hpp"
 

@@ -87,7 +87,7 @@ TEST(GeometricCompaction, DensifiesWithoutOverlapBeyondItsTolerance) {
 
 TEST(RoughBase, GlueDenseMonolayerWithoutOverlapOrWideHoles) {
     Random random(2);
-    double const period = 0.0286, diameter = 1.6e-3;  // physics.md 1: box ~ 28.6 mm; base of d_max grains
+    double const period = 0.0286, diameter = 1.6e-3;  // docs/physics.md 1: box ~ 28.6 mm; base of d_max grains
     auto const base = roughBase(period, period, diameter, 1.05, 0.025, random, 1000);
     Box const box{period, period};
     EXPECT_LE(largestOverlap(base, box), 0.0);

@@ -1,5 +1,5 @@
 // The packGenerator size law: diameters uniform by volume fraction on [dMin, dMax] (paper 2.2;
-// physics.md section 1: number density ~ d^-3, number mean <d> = 2/(1/dMin + 1/dMax)).
+// docs/physics.md section 1: number density ~ d^-3, number mean <d> = 2/(1/dMin + 1/dMax)).
 
 #include "dem/setup/SizeDistribution.hpp"
 
@@ -60,7 +60,7 @@ TEST(SizeDistribution, NumberMeanDiameterIsTheHarmonicMean) {
     Random random(7);
     auto const d = volumeUniformDiameters(200000, dMin, dMax, random);
     double const mean = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
-    EXPECT_NEAR(mean, 1.0667e-3, 3e-6);  // physics.md 1: <d> = 2 dMin dMax/(dMin + dMax) = 1.0667 mm
+    EXPECT_NEAR(mean, 1.0667e-3, 3e-6);  // docs/physics.md 1: <d> = 2 dMin dMax/(dMin + dMax) = 1.0667 mm
 }
 
 TEST(SizeDistribution, SameSeedSameSizesOtherSeedOthers) {

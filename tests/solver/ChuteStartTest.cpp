@@ -22,10 +22,10 @@ namespace {
 
 using namespace dem;
 
-// Table 1 of the paper (physics.md 1) and the defaults of physics.md "Decisions".
+// Table 1 of the paper (docs/physics.md 1) and the defaults of docs/physics.md "Decisions".
 constexpr double kn = 1e6, kt = 8e5, gammaN = 0.5, gammaT = 0.5, mu = 0.4, rho = 2600.0, dt = 1.2e-7;
 constexpr double meanDiameter = 1.0667e-3;
-constexpr double alpha = 25.0;  // [deg], physics.md 1
+constexpr double alpha = 25.0;  // [deg], docs/physics.md 1
 
 constexpr int baseCells = 8;          // 8 x 8 fixed grains
 constexpr double baseRadius = 0.8e-3; // 1.6 mm base grains
@@ -106,7 +106,7 @@ struct Outcome {
 
 template <class Law>
 Outcome runChute(solver::Scene& scene, Index steps) {
-    solver::RunControl control = chuteControl(steps, 0.05e-3);  // skin: physics.md 7.3 item 4
+    solver::RunControl control = chuteControl(steps, 0.05e-3);  // skin: docs/physics.md 7.3 item 4
     control.energyEvery = steps / 10;
     Outcome out;
     out.fewestBridges = ~std::size_t{0};

@@ -52,7 +52,7 @@ Entries parseCollection(std::filesystem::path const& pvd) {
 
 TEST(Collection, ListsEveryEntryWithItsExactTime) {
     ScratchFolder folder;
-    // Time folder names as OpenFOAM writes them (case-format.md) and times that are not short
+    // Time folder names as OpenFOAM writes them (docs/user/case-format.md) and times that are not short
     // decimals (3 x 0.1 accumulated is 0.30000000000000004), a name that needs XML escaping.
     Entries const entries = {{0.0, "0/particles.vtp"},
                              {1e-05, "1e-05/particles.vtp"},

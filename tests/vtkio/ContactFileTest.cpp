@@ -136,7 +136,7 @@ TEST(ContactFile, BinaryIsAppendedRawAndZlibCompressed) {
 }
 
 /// Two grains 0.1 mm and 0.5 mm either side of the x seam of a 28.6 mm periodic box
-/// (constant/domain of case-format.md), and a pair across the y seam: each line runs from grain i
+/// (constant/domain of docs/user/case-format.md), and a pair across the y seam: each line runs from grain i
 /// to the image of j nearest to i, a 0.6 mm line over the seam, not a 28 mm one across the box.
 TEST(ContactFile, DrawsPairsAcrossASeamToTheNearestImage) {
     ScratchFolder folder;

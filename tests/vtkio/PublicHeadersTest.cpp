@@ -1,5 +1,5 @@
 /// The public headers stand on their own without VTK: this test links dem::vtkio alone (no VTK
-/// include folders, architecture.md "the only target that links VTK") and still writes and reads.
+/// include folders, docs/developer/architecture.md, "The libraries": the only target that links VTK) and still writes and reads.
 
 #include "dem/vtkio/Collection.hpp"
 #include "dem/vtkio/ContactFile.hpp"

@@ -57,7 +57,7 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
     report.smallestContactTime = std::numeric_limits<double>::infinity();
     report.bindingLimit = std::numeric_limits<double>::infinity();
     std::string bindingPair, bindingName;
-    log << "Collision times and explicit stability limits (physics.md 4.1 and 6.1), dt = " << dt << " s:\n";
+    log << "Collision times and explicit stability limits (docs/physics.md 4.1 and 6.1), dt = " << dt << " s:\n";
     char line[512];
     std::snprintf(line, sizeof line, "  %-34s %10s %8s %8s %10s %10s %10s %10s %10s %8s\n", "pair", "t_c [s]", "e", "dt/t_c",
                   "spring", "normal", "dashpot", "tangent", "lubric.", "worst");
@@ -113,7 +113,7 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
         log << line;
     }
     if (report.smallestContactTime / dt < 10.0) {
-        std::snprintf(line, sizeof line, "Warning: only %.1f steps per contact; at least 20 resolve a collision well (physics.md 6.1)\n",
+        std::snprintf(line, sizeof line, "Warning: only %.1f steps per contact; at least 20 resolve a collision well (docs/physics.md 6.1)\n",
                       report.smallestContactTime / dt);
         log << line;
     }

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Significant digits of the numbers in a table (case-format.md: %.10g).
+/// Significant digits of the numbers in a table (docs/user/case-format.md: %.10g).
 constexpr int tableDigits = 10;
 
 std::string headerLine(std::vector<std::string> const& columns)

@@ -1,6 +1,6 @@
 #pragma once
 /// \file CaseSettings.hpp
-/// The case's dictionaries as typed settings (case-format.md). Each reader checks its values
+/// The case's dictionaries as typed settings (docs/user/case-format.md). Each reader checks its values
 /// (file:line, what was expected) and warns about keywords it does not know.
 
 #include "dem/caseio/CaseDirectory.hpp"
@@ -23,7 +23,7 @@ struct GranularProperties {
     double friction = 0.4;            ///< mu
 };
 
-/// constant/capillaryProperties (paper eqs. 3-6; defaults of physics.md "Decisions").
+/// constant/capillaryProperties (paper eqs. 3-6; defaults of docs/physics.md "Decisions").
 struct CapillaryProperties {
     std::string model = "none";  ///< none | richefeu
     double kappa = 0.0;          ///< [N/m]: sigma_c <d>, or 2 pi gamma_s cos(theta)

@@ -1,7 +1,7 @@
 #pragma once
 /// \file StabilityReport.hpp
 /// What wetFlowSolver prints at start: the collision times of the sample's extreme pairs, dt / t_c
-/// and the explicit stability limits of physics.md section 6, with a warning when dt is beyond a
+/// and the explicit stability limits of docs/physics.md section 6, with a warning when dt is beyond a
 /// safe fraction of the binding one.
 
 #include "dem/app/CaseSettings.hpp"

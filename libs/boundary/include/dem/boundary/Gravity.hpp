@@ -11,7 +11,7 @@
 namespace dem::boundary {
 
 /// Uniform gravity on the mobile grains. Down an incline of angle alpha the flow runs along +x:
-/// g = |g| (sin alpha, 0, -cos alpha)  (case-format.md, constant/gravity).
+/// g = |g| (sin alpha, 0, -cos alpha)  (docs/user/case-format.md, constant/gravity).
 struct Gravity {
     Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< [m/s^2]
 

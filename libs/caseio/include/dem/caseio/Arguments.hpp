@@ -1,6 +1,6 @@
 #pragma once
 /// \file Arguments.hpp
-/// The command line shared by the five applications (case-format.md, "Command line"), on
+/// The command line shared by the five applications (docs/user/case-format.md, "Command line"), on
 /// Boost.Program_options with OpenFOAM's single-dash long options:
 ///
 ///     -case DIR      the case folder (default: the current folder)

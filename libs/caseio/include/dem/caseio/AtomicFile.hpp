@@ -1,7 +1,7 @@
 #pragma once
 /// \file AtomicFile.hpp
 /// Writing files and time folders so that a crash, a kill or a full disk never leaves a partial
-/// one behind (case-format.md: "a failed run never leaves a partial time folder behind").
+/// one behind (docs/user/case-format.md: "a failed run never leaves a partial time folder behind").
 ///
 /// Both work the same way: the content goes to a hidden temporary sibling, named
 /// ".<name>.tmp.<pid>", which is flushed to disk and then renamed over the target in one step.

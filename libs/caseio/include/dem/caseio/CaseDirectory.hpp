@@ -1,6 +1,6 @@
 #pragma once
 /// \file CaseDirectory.hpp
-/// A case directory (case-format.md, "Layout"): system/ and constant/ dictionaries, time
+/// A case directory (docs/user/case-format.md, "Layout"): system/ and constant/ dictionaries, time
 /// folders, postProcessing/, and the hidden temporaries of atomic writes.
 
 #include "dem/caseio/AtomicFile.hpp"

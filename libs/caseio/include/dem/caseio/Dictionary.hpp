@@ -1,6 +1,6 @@
 #pragma once
 /// \file Dictionary.hpp
-/// An OpenFOAM-syntax dictionary (case-format.md, "Dictionaries"): read from a case file, looked
+/// An OpenFOAM-syntax dictionary (docs/user/case-format.md, "Dictionaries"): read from a case file, looked
 /// up with typed, range-checked accessors, and written back.
 ///
 /// Syntax: an optional `FoamFile { ... }` header, `keyword value;` entries whose value is one or

@@ -1,7 +1,7 @@
 #pragma once
 /// \file GuardedMain.hpp
 /// The body of every application's main(): bad input ends with one clear line and a non-zero
-/// exit status, never with an uncaught exception (case-format.md, "Command line").
+/// exit status, never with an uncaught exception (docs/user/case-format.md, "Command line").
 ///
 ///     int main(int argc, char** argv)
 ///     {

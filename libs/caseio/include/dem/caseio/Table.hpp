@@ -1,6 +1,6 @@
 #pragma once
 /// \file Table.hpp
-/// The plain-text tables of the post-processing outputs (case-format.md): a first line "# "
+/// The plain-text tables of the post-processing outputs (docs/user/case-format.md): a first line "# "
 /// followed by the column names, then one row of numbers per line, written with %.10g.
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file TimeName.hpp
-/// The names of time folders (case-format.md, "Time folders"): a folder is named by its time
+/// The names of time folders (docs/user/case-format.md, "Time folders"): a folder is named by its time
 /// value as OpenFOAM's "general" format writes it: 0, 0.01, 0.25, 1e-05, 1.5, 100.
 
 #include <optional>

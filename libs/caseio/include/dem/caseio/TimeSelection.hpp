@@ -1,7 +1,7 @@
 #pragma once
 /// \file TimeSelection.hpp
 /// Which time folders a post-processing application works on: OpenFOAM's `-time LIST` and
-/// `-latestTime` (case-format.md, "Command line").
+/// `-latestTime` (docs/user/case-format.md, "Command line").
 ///
 /// LIST is comma-separated items, each a value `0.1` or an inclusive range `0.2:0.5`, `:0.3`
 /// (up to 0.3), `0.5:` (from 0.5 on). A value must name an existing folder (to a relative 1e-9);

@@ -1,7 +1,7 @@
 #pragma once
 /// \file CollisionTime.hpp
 /// Analytic binary collision of the linear spring-dashpot and the explicit time-step limits of
-/// physics.md sections 4.1 and 6.1, for one pair of effective mass m_eff.
+/// docs/physics.md sections 4.1 and 6.1, for one pair of effective mass m_eff.
 
 #include <algorithm>
 #include <cmath>
@@ -48,7 +48,7 @@ struct LinearCollision {
     }
 };
 
-/// Explicit stability limits of physics.md section 6.1 for one pair [s].
+/// Explicit stability limits of docs/physics.md section 6.1 for one pair [s].
 struct StabilityLimits {
     double undampedSpring;     ///< 2/omega0
     double dampedNormal;       ///< (2/omega0)(sqrt(1 + zeta^2) - zeta), zeta = beta/omega0

@@ -1,6 +1,6 @@
 #pragma once
 /// \file ContactLaw.hpp
-/// The contact law composed at compile time from independent parts (architecture.md):
+/// The contact law composed at compile time from independent parts (docs/developer/architecture.md):
 /// a normal part, a tangential part, and optionally a liquid bridge's cohesion and viscous force.
 /// A dry law (Cohesion = NoCohesion) has no bridge and no reach: its kernel contains no capillary
 /// code at all (`if constexpr`).
@@ -82,7 +82,7 @@ struct ContactLaw {
             Real sx = lanes::load(b.sx + m), sy = lanes::load(b.sy + m), sz = lanes::load(b.sz + m), fx, fy, fz;
             tangential.cap(lanes::load(b.vx + m), lanes::load(b.vy + m), lanes::load(b.vz + m), contactForce, compliance, sx, sy,
                            sz, fx, fy, fz);
-            // A pair at g = 0 exactly gets no force and loses its spring (physics.md 3).
+            // A pair at g = 0 exactly gets no force and loses its spring (docs/physics.md 3).
             lanes::store(b.sx + m, lanes::select(touching, sx, zero));
             lanes::store(b.sy + m, lanes::select(touching, sy, zero));
             lanes::store(b.sz + m, lanes::select(touching, sz, zero));
@@ -144,7 +144,7 @@ struct ContactLaw {
             f.tangential = tangential(g.normal, k.tangentialVelocity, f.contactForce, dt, s.tangentialSpring);
             f.normal = f.contactForce;
         } else if (s.contact != 0) {
-            s.tangentialSpring.setZero();  // physics.md 3: when h = 0, delta_t = 0 and f_t = 0
+            s.tangentialSpring.setZero();  // docs/physics.md 3: when h = 0, delta_t = 0 and f_t = 0
             s.contact = 0;
         }
         if constexpr (hasCohesion) {

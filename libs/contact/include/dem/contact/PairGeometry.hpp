@@ -1,6 +1,6 @@
 #pragma once
 /// \file PairGeometry.hpp
-/// The geometry and kinematics of one pair, under physics.md section 3's convention:
+/// The geometry and kinematics of one pair, under docs/physics.md section 3's convention:
 /// r_ij = r_i - r_j (nearest image), n = r_ij / |r_ij| points from j to i,
 /// gap g = |r_ij| - (R_i + R_j) (> 0 separated, < 0 overlapping), overlap h = max(0, -g).
 
@@ -18,7 +18,7 @@ struct PairGeometry {
     double overlap() const { return gap < 0.0 ? -gap : 0.0; }
 
     /// Lever arms to the common contact point, a = R - h/2, so that the pair's torques conserve
-    /// angular momentum exactly (physics.md section 3, "contact point").
+    /// angular momentum exactly (docs/physics.md section 3, "contact point").
     double armI() const { return radiusI - 0.5 * overlap(); }
     double armJ() const { return radiusJ - 0.5 * overlap(); }
 };

@@ -1,7 +1,7 @@
 #pragma once
 /// \file Box.hpp
 /// The simulation domain: periodic in x and y where a period is given (> 0), open otherwise; z is
-/// always open (case-format.md, constant/domain). Minimum image, no ghost copies (architecture.md).
+/// always open (docs/user/case-format.md, constant/domain). Minimum image, no ghost copies (docs/developer/architecture.md).
 
 #include <Eigen/Core>
 

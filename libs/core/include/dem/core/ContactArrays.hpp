@@ -2,7 +2,7 @@
 /// \file ContactArrays.hpp
 /// The pair data that goes to and comes from contacts.vtp: one entry per interacting pair (in
 /// contact or joined by a liquid bridge). Its tangential spring and bridge flag are the restart
-/// state of the contact law (case-format.md, "contacts.vtp").
+/// state of the contact law (docs/user/case-format.md, "contacts.vtp").
 
 #include "dem/core/ParticleArrays.hpp"
 

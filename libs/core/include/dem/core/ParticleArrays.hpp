@@ -1,6 +1,6 @@
 #pragma once
 /// \file ParticleArrays.hpp
-/// The one owner of particle data: a structure of arrays on Eigen (architecture.md, style 8).
+/// The one owner of particle data: a structure of arrays on Eigen (docs/developer/architecture.md, style 8).
 /// Vector fields are 3 x N matrices, one column per grain, so that p.position.col(i) is grain i.
 
 #include <Eigen/Core>

@@ -10,7 +10,7 @@
 /// which is not known yet. `lagged` uses the half-step velocity v_{n+1/2} (LAMMPS, LIGGGHTS): its
 /// restitution error is first order in dt. `predicted` (the default) uses
 /// v* = v_{n+1/2} + dt/2 F_n/m, an explicit estimate of v_{n+1} whose error is second order, so
-/// the restitution bias shrinks 4x per halving of dt instead of 2x (physics.md 4.1 and 6.3; the
+/// the restitution bias shrinks 4x per halving of dt instead of 2x (docs/physics.md 4.1 and 6.3; the
 /// collision tests in tests/integrate measure both).
 
 #include "dem/core/Box.hpp"

@@ -690,7 +690,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         PairForceRecord* const forces = record;
         int const n = b.size;
         // The rest of each interacting pair: radii, v_i - v_j, w_i, w_j and its history.
-        // Geometry and kinematics (physics.md 3) of lanes m .. m + lanes::width - 1, stored in
+        // Geometry and kinematics (docs/physics.md 3) of lanes m .. m + lanes::width - 1, stored in
         // the batch: n, g, the lever arms R - h/2, dg/dt = (v_i - v_j).n and v_t = v_rel -
         // (v_rel.n) n with v_rel = (v_i - v_j) - (a_i w_i + a_j w_j) x n.
         auto const geometry = [&b, normalOf](int m, Real ri, Real rj, Real dvx, Real dvy, Real dvz, Real wix, Real wiy,
@@ -826,7 +826,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
                 auto const k = c.slot[m];
                 double const fn = c.normalForce[m];
                 add(i, j, fn * c.nx[m], fn * c.ny[m], fn * c.nz[m]);
-                // Apart: no spring (physics.md 3), and the bridge holds or broke.
+                // Apart: no spring (docs/physics.md 3), and the bridge holds or broke.
                 auto& state = pairStates[k];
                 state.tangentialSpring.setZero();
                 state.contact = 0;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file BagnoldFit.hpp
-/// The Bagnold test of a dry chute flow (physics.md 4.7): in steady flow mu(I) = tan(alpha), so
+/// The Bagnold test of a dry chute flow (docs/physics.md 4.7): in steady flow mu(I) = tan(alpha), so
 /// the shear rate grows as sqrt(H - z) and the down-slope velocity is
 ///     v(z) = A [H^(3/2) - (H - z)^(3/2)]
 /// (z the height above the top of the base, H the flow height). Two fits over the bulk, the

@@ -1,6 +1,6 @@
 #pragma once
 /// \file ForcePdfOutput.hpp
-/// forcePdf's outputs (case-format.md, "Post-processing outputs"), in
+/// forcePdf's outputs (docs/user/case-format.md, "Post-processing outputs"), in
 /// postProcessing/forcePdf/<time>/:
 ///
 /// `normalSolid.dat normalFluid.dat tangentialSolid.dat tangentialFluid.dat`, one row per bin,

@@ -1,6 +1,6 @@
 #pragma once
 /// \file LayerProfileSettings.hpp
-/// system/layerProfileDict (case-format.md): how the flow is cut into layers and where the
+/// system/layerProfileDict (docs/user/case-format.md): how the flow is cut into layers and where the
 /// solid-like / fluid-like boundary goes.
 ///
 ///     nLayers                20;       // equal layers from the top of the base to the free surface (>= 1)

@@ -1,6 +1,6 @@
 #pragma once
 /// \file PlainTable.hpp
-/// Reading the plain-text tables of the post-processing outputs (case-format.md): a first line
+/// Reading the plain-text tables of the post-processing outputs (docs/user/case-format.md): a first line
 /// "# " followed by the column names, then rows of numbers (postProcessing/energy/energy.dat).
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file ProfileOutput.hpp
-/// layerProfile's outputs (case-format.md, "Post-processing outputs"):
+/// layerProfile's outputs (docs/user/case-format.md, "Post-processing outputs"):
 ///
 /// `profile.dat`, one row per layer, bottom to top, columns
 ///     z zByD phi vx vxNorm region vy vz v vNorm temperature temperatureNorm coordination

@@ -1,6 +1,6 @@
 #pragma once
 /// \file SampleMeans.hpp
-/// The sample's scales for normalisation (physics.md "Decisions" and 5): <d> and <m> are number
+/// The sample's scales for normalisation (docs/physics.md "Decisions" and 5): <d> and <m> are number
 /// means over the mobile grains (fixed == 0); velocities go by sqrt(g <d>), forces by <m> g,
 /// energies by <m> g <d> / 2.
 

@@ -4,7 +4,7 @@
 /// line marks the end of the solid-like region if the velocity in this region is larger than 5%
 /// as compared to a layer just below this line."
 ///
-/// Reading (physics.md 4.9.2): the solid-like region is the plug at the top of the flow, which
+/// Reading (docs/physics.md 4.9.2): the solid-like region is the plug at the top of the flow, which
 /// moves almost as one body; the fluid-like region is the sheared flow beneath it, down to the
 /// base. Scanning the layers down from the free surface, k = n-1, n-2, ..., 1, the plug ends at
 /// the first layer k whose down-slope velocity exceeds that of the layer just below it by more

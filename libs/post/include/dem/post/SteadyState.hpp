@@ -1,6 +1,6 @@
 #pragma once
 /// \file SteadyState.hpp
-/// When a flow has stopped drifting (physics.md 7.1): the run is cut into consecutive windows of
+/// When a flow has stopped drifting (docs/physics.md 7.1): the run is cut into consecutive windows of
 /// equal length from its first time on (a last, partial window is left out). The state is steady
 /// once
 /// - the mean kinetic energy of each window differs from that of the window before by less than

@@ -1,6 +1,6 @@
 #pragma once
 /// \file SteadyStateOutput.hpp
-/// The steadyState application's settings and outputs (SteadyState.hpp, physics.md 7.1).
+/// The steadyState application's settings and outputs (SteadyState.hpp, docs/physics.md 7.1).
 ///
 /// `system/steadyStateDict` (optional; every key has a default):
 ///

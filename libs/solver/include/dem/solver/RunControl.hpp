@@ -19,7 +19,7 @@ struct RunControl {
     double progressSeconds = 5.0; ///< wall-clock seconds between progress lines
     integrate::DampingVelocity dampingVelocity = integrate::DampingVelocity::predicted;
     double skin = 0.0;            ///< Verlet skin [m]
-    // Failure checks (physics.md section 6; robustness): a run that breaks stops, with a reason.
+    // Failure checks (docs/physics.md section 6; robustness): a run that breaks stops, with a reason.
     double maxOverlapRatio = 0.05;   ///< largest allowed overlap over the smaller radius
     double maxStepTravel = 0.02;     ///< largest allowed |v| dt over the smallest radius
     double maxEnergyGain = 2.0;      ///< largest kinetic energy created beyond gravity's work, in N <m> g <d>/2 (0: off)

@@ -1,6 +1,6 @@
 #pragma once
 /// \file TimeLoop.hpp
-/// The time step as a short list of named, timed phases (architecture.md "One step"; LAMMPS
+/// The time step as a short list of named, timed phases (docs/developer/step.md; LAMMPS
 /// Verlet::run):
 ///   firstHalf -> wrap -> rebuildIfNeeded -> computeForces -> secondHalf -> observe
 /// (firstHalf, wrap, the dashpot velocities and the cleared accumulators are one pass over the

@@ -1,6 +1,6 @@
 #pragma once
 /// \file ContactFile.hpp
-/// contacts.vtp: one VTK XML PolyData line cell per interacting pair (case-format.md,
+/// contacts.vtp: one VTK XML PolyData line cell per interacting pair (docs/user/case-format.md,
 /// "Time folders").
 ///
 /// Cell arrays (the contract): `ids` Int64 x2, `normalForce` Float64, `tangentialForce`

@@ -1,6 +1,6 @@
 #pragma once
 /// \file ParticleFile.hpp
-/// particles.vtp: one VTK XML PolyData point per grain (case-format.md, "Time folders").
+/// particles.vtp: one VTK XML PolyData point per grain (docs/user/case-format.md, "Time folders").
 ///
 /// Point arrays (the contract): `id` Int64, `radius` Float64, `velocity` Float64 x3,
 /// `angularVelocity` Float64 x3, `fixed` UInt8; field data `time` Float64 and `step` Int64.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file WriteFormat.hpp
-/// How a .vtp file stores its arrays (system/controlDict `writeFormat`, case-format.md).
+/// How a .vtp file stores its arrays (system/controlDict `writeFormat`, docs/user/case-format.md).
 
 namespace dem::vtkio {
 

@@ -7,7 +7,7 @@
 
 namespace dem::contact {
 
-/// Normal contact force of the paper's Signorini model, clamped at zero (physics.md "Decisions"):
+/// Normal contact force of the paper's Signorini model, clamped at zero (docs/physics.md "Decisions"):
 /// f_contact = max(0, k_n h - gamma_n dg/dt)  [N], acting only while h > 0  (paper section 2.1).
 struct LinearSpringDashpot {
     double stiffness = 0.0;  ///< k_n [N/m]

@@ -9,12 +9,12 @@
 
 namespace dem::contact {
 
-/// Tangential spring-dashpot with the Coulomb cap (paper eq. 2, physics.md section 3):
+/// Tangential spring-dashpot with the Coulomb cap (paper eq. 2, docs/physics.md section 3):
 ///   delta_t is kept in the current tangent plane (projected, magnitude kept), then
 ///   delta_t += v_t dt;  f_t* = -k_t delta_t - gamma_t v_t  [N];
 ///   if |f_t*| > mu f_contact:  f_t = mu f_contact f_t*/|f_t*|  and the spring is reset to
 ///   delta_t = -(f_t + gamma_t v_t) / k_t  (the reset that keeps f_t* = f_t on the cap).
-/// The cap uses the repulsive contact force only, never the capillary pull (physics.md section 3).
+/// The cap uses the repulsive contact force only, never the capillary pull (docs/physics.md section 3).
 struct CoulombSpringDashpot {
     double stiffness = 0.0;  ///< k_t [N/m]
     double damping = 0.0;    ///< gamma_t [N s/m]

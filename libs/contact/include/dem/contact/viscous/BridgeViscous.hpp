@@ -8,7 +8,7 @@
 
 namespace dem::contact {
 
-/// Viscous force of the liquid bridge (paper eq. 6, sign of physics.md section 3), acting only
+/// Viscous force of the liquid bridge (paper eq. 6, sign of docs/physics.md section 3), acting only
 /// while a bridge joins the pair:
 ///   f_v = -c(g) dg/dt,  c(g) = (3/2) pi R^2 eta / (max(g, 0) + delta_0),  R = sqrt(R_i R_j)  [N]
 /// It always opposes the relative normal motion; delta_0 (roughness) removes the 1/g singularity.
