@@ -14,11 +14,12 @@ function(dem_add_test folder name)
                        PROPERTIES LABELS ${folder})
 endfunction()
 
-set(DEM_TEST_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post applications etc tutorials robustness
+set(DEM_TEST_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post applications etc tutorials robustness docs
     CACHE STRING "The test folders to build (all by default)")
 # The library each test folder needs: a partial developer build (DEM_LIB_FOLDERS) skips the rest.
 set(dem_test_needs_applications dem::application)
 set(dem_test_needs_robustness dem::application)
+set(dem_test_needs_docs dem::application)
 set(dem_test_needs_post dem::post)
 set(dem_test_needs_setup dem::setup)
 set(dem_test_needs_caseio dem::caseio)
