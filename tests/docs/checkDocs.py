@@ -190,13 +190,13 @@ def citations(project):
                 target = m.group(0)
                 if not os.path.isfile(os.path.join(project, target)):
                     problems.append("%s:%d: cites %s, which is not in the repository" % (rel, n, target))
-        problems += cited_sections(rel, plain, page_text)
+        problems += cited_sections(rel, plain, page_text, project)
     return problems
 
 
-def cited_sections(rel, text, page_text):
-    """The sections cited after docs/physics.md (numbers, or quoted names) and after the other
-    pages (quoted names) exist as headings there."""
+def cited_sections(rel, text, page_text, project):
+    """The sections cited after docs/physics.md by number, and after any docs/...md by quoted name,
+    exist as headings there; the words quoted after `PAGE:` are on the page."""
     problems = []
     physics = page_text.get("docs/physics.md")
     for m in re.finditer(r"docs/physics\.md(?:,|\s+sections?|\s*§)?\s+(\d+[0-9a-z.]*)", text):
@@ -204,18 +204,19 @@ def cited_sections(rel, text, page_text):
         if physics is not None and not any(re.match(re.escape(number) + r"\.?\s", h) for h in headings(physics)):
             line = text.count("\n", 0, m.start()) + 1
             problems.append("%s:%d: docs/physics.md has no section %s" % (rel, line, number))
-    for page, target in (("docs/physics.md", physics), ("docs/user/case-format.md", page_text.get("docs/user/case-format.md")),
-                         ("docs/developer/architecture.md", page_text.get("docs/developer/architecture.md"))):
-        # `PAGE, "Name"` or `PAGE "Name"` cites a section; `PAGE: "words"` quotes the page.
-        for m in re.finditer(re.escape(page) + r"(,|:)?\s+\"([^\"]+)\"", text):
-            quote, name = m.group(1) == ":", m.group(2)
-            line = text.count("\n", 0, m.start()) + 1
-            if target is None:
-                continue
-            if quote and flat(name) not in flat(target):
-                problems.append("%s:%d: %s does not say \"%s\"" % (rel, line, page, flat(name)))
-            elif not quote and not any(name in h for h in headings(target)):
-                problems.append("%s:%d: %s has no section \"%s\"" % (rel, line, page, name))
+    # `PAGE, "Name"` or `PAGE "Name"` cites a section; `PAGE: "words"` quotes the page.
+    for m in re.finditer(r"(docs/[A-Za-z0-9_./-]*[A-Za-z0-9_-]\.md)(,|:)?\s+(?:(?://+|#)\s*)?\"([^\"]+)\"", text):
+        page, quote, name = m.group(1), m.group(2) == ":", m.group(3)
+        target = page_text.get(page)
+        if target is None:
+            target = read_text(os.path.join(project, page))
+        if target is None:
+            continue  # reported as a missing page
+        line = text.count("\n", 0, m.start()) + 1
+        if quote and flat(name) not in flat(target):
+            problems.append("%s:%d: %s does not say \"%s\"" % (rel, line, page, flat(name)))
+        elif not quote and not any(flat(name) in flat(h) for h in headings(target)):
+            problems.append("%s:%d: %s has no section \"%s\"" % (rel, line, page, flat(name)))
     return problems
 
 

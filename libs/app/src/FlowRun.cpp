@@ -279,7 +279,7 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
     reportStability(p, granular, capillary, dt, log);
 #ifdef _OPENMP
     // `threads N` fixes the team: more threads than cores wait at every step's barriers for those
-    // off a core (two 2-thread runs on two cores went 8x slower, README).
+    // off a core (two 2-thread runs on two cores went 8x slower, docs/user/parallel.md).
     if (int const cores = omp_get_num_procs(); control.threads > cores) {
         log << "Warning: system/controlDict: threads " << control.threads << " is more than the " << cores
             << " core(s) this run may use: each step's threads will wait for those off a core (several times slower); "

@@ -63,7 +63,7 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, double nor
     s.confiningStress = d.scalar("confiningStress", Range::positive());
     // Stage 1 compacts at a stress whose overlaps are about 1e-3 d_min (P d_min / k_n = 1e-3), where
     // the grains rearrange sqrt(compactionStress / confiningStress) times faster; stage 2 unloads to
-    // confiningStress (README: the packing fraction this gives against a direct compaction).
+    // confiningStress (docs/performance-log.md, "Sample preparation": the packing fraction this gives against a direct compaction).
     s.compactionStress = d.scalarOr("compactionStress", std::max(s.confiningStress, 1e-3 * normalStiffness / s.dMin),
                                     Range::positive());
     if (s.compactionStress < s.confiningStress) {

@@ -53,7 +53,7 @@ struct ControlSettings {
     bool binary = true;                    ///< writeFormat binary | ascii
     bool writeContacts = true;
     int timePrecision = 6;
-    // Extensions (documented in the README):
+    // Extensions (documented in docs/user/case-format.md):
     integrate::DampingVelocity dampingVelocity = integrate::DampingVelocity::predicted;
     double skinFactor = 0.1;               ///< Verlet skin as a fraction of d_min
     double energyInterval = 0.0;           ///< s between energy.dat rows (0: writeInterval / 10)
