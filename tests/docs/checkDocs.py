@@ -144,7 +144,7 @@ def strip_markdown_links(text):
 # Files whose citation is left to the work that owns them (the robustness scripts, changed on a
 # branch of their own at the same time): noted, not failed. Remove an entry once its file cites
 # docs/physics.md.
-PENDING = {"etc/robustness/numericalStress"}
+PENDING = set()
 
 
 def recorded_output(rel):
