@@ -1,9 +1,11 @@
 dem_add_test(applications WetFlowSolverTest dem::application)
 dem_add_test(applications HelpTest dem::application)
 dem_add_test(applications SamplePreparationTest dem::application)
+dem_add_test(applications DecompositionTest dem::application)
 # The tests run the executables in bin/, as a user's script would.
-foreach(t WetFlowSolverTest HelpTest SamplePreparationTest)
-  add_dependencies(test_applications_${t} wetFlowSolver packGenerator baseGlue layerProfile forcePdf steadyState)
+foreach(t WetFlowSolverTest HelpTest SamplePreparationTest DecompositionTest)
+  add_dependencies(test_applications_${t} wetFlowSolver packGenerator baseGlue layerProfile forcePdf steadyState
+                   decomposeCase reconstructCase)
 endforeach()
 # layerProfile, forcePdf and steadyState on hand-made lattice cases (tests/post/LatticeCase.hpp).
 foreach(t LayerProfileTest ForcePdfTest AnalysisToolsTest)

@@ -23,9 +23,9 @@ TEST_P(Help, RejectsAnUnknownOption) {
     EXPECT_NE(r.output.find("nonsenseOption"), std::string::npos) << r.output;
 }
 
-INSTANTIATE_TEST_SUITE_P(SixApplications, Help,
+INSTANTIATE_TEST_SUITE_P(EightApplications, Help,
                          ::testing::Values("packGenerator", "baseGlue", "wetFlowSolver", "layerProfile", "forcePdf",
-                                           "steadyState"));
+                                           "steadyState", "decomposeCase", "reconstructCase"));
 
 TEST(Help, PostProcessingApplicationsOfferTimeSelection) {
     for (char const* app : {"layerProfile", "forcePdf"}) {

@@ -20,7 +20,8 @@ import subprocess
 import sys
 import unicodedata
 
-APPLICATIONS = ["packGenerator", "baseGlue", "wetFlowSolver", "layerProfile", "steadyState", "forcePdf"]
+APPLICATIONS = ["packGenerator", "baseGlue", "wetFlowSolver", "layerProfile", "steadyState", "forcePdf", "decomposeCase",
+                "reconstructCase"]
 PAGE_SECTIONS = ["Synopsis", "Options", "Outputs", "Exit status", "Example"]
 README_LIMIT = 15000
 

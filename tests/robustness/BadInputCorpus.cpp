@@ -129,6 +129,7 @@ void apply(fs::path const& root, Edit const& e) {
         fs::create_directories(path.parent_path());
         fs::copy_file(fs::path(DEM_TEST_DATA_DIR) / e.find, path, fs::copy_options::overwrite_existing);
     } else if (e.action == "copy") {
+        fs::create_directories((root / e.replace).parent_path());
         fs::copy(root / e.find, root / e.replace, fs::copy_options::recursive);
     } else {
         throw std::runtime_error("unknown action " + e.action);

@@ -22,7 +22,7 @@
 namespace dem::vtkio {
 
 void writeParticles(std::filesystem::path const& file, ParticleArrays const& p, FrameInfo info,
-                    WriteFormat format) {
+                    WriteFormat format, bool withForces) {
     Index const n = p.size();
 
     vtkNew<vtkPoints> points;
@@ -65,8 +65,10 @@ void writeParticles(std::filesystem::path const& file, ParticleArrays const& p, 
     data->AddArray(detail::vectorArray("velocity", p.velocity));
     data->AddArray(detail::vectorArray("angularVelocity", p.angularVelocity));
     data->AddArray(fixed);
-    data->AddArray(detail::vectorArray("force", p.force));
-    data->AddArray(detail::vectorArray("torque", p.torque));
+    if (withForces) {
+        data->AddArray(detail::vectorArray("force", p.force));
+        data->AddArray(detail::vectorArray("torque", p.torque));
+    }
 
     detail::writePolyData(file, poly, info, format);
 }

@@ -18,10 +18,12 @@ namespace dem::vtkio {
 /// contract, `force` and `torque` Float64 x3: the contact forces, which the solver stores without
 /// gravity, and torques of the last step, which a bit-exact restart needs) and the frame info to
 /// file, replacing it atomically (a reader never sees a half-written file).
+/// Without `withForces` the file has no `force` and `torque` (as a hand-made or baseGlue's start,
+/// which a run begins by computing them): copied files keep what their original had.
 /// Throws std::runtime_error (std::system_error from caseio::writeFileAtomically) naming the
 /// file if it cannot be written.
 void writeParticles(std::filesystem::path const& file, ParticleArrays const& p, FrameInfo info,
-                    WriteFormat format);
+                    WriteFormat format, bool withForces = true);
 
 /// What readParticles found: the grains, and the field data where the file has it.
 struct ParticleFrame {

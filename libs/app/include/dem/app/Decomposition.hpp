@@ -1,0 +1,63 @@
+#pragma once
+/// \file Decomposition.hpp
+/// Cutting a case into subdomains and putting it back together, as OpenFOAM's decomposePar and
+/// reconstructPar do (docs/user/decomposeCase.md, docs/user/reconstructCase.md).
+///
+/// `method simple` cuts the box into n_x x n_y slabs across the flow and along it (the chute is
+/// periodic in x and y; z is never cut): subdomain k = i + n_x j holds the grains, mobile and
+/// fixed, whose wrapped position lies in column i and row j. A contact's history (spring, bridge)
+/// has one owner: the subdomain of the pair's grain with the smaller id.
+
+#include "dem/caseio/CaseDirectory.hpp"
+#include "dem/caseio/TimeSelection.hpp"
+#include "dem/core/Box.hpp"
+#include "dem/core/ParticleArrays.hpp"
+
+#include <array>
+#include <iosfwd>
+#include <string>
+
+namespace dem::app {
+
+struct Decomposition {
+    int subdomains = 1;
+    std::array<int, 2> n{1, 1};        ///< cuts along x and y
+    std::array<double, 2> lower{};     ///< where the first column and row start [m]
+    std::array<double, 2> width{};     ///< a column's and a row's width [m]
+
+    /// The subdomain of a position (wrapped into the periodic box).
+    int of(Eigen::Vector3d const& wrapped) const;
+};
+
+/// system/decomposeParDict: `numberOfSubdomains N; method simple; n (nx ny 1);` (n may also sit in
+/// a `simpleCoeffs { }` sub-dictionary, as OpenFOAM writes it). The cut spans the period in a
+/// periodic direction and the grains' extent in an open one. InputError where N is not nx ny,
+/// where z is cut, or where a subdomain is narrower than `reach` (the interaction range plus the
+/// Verlet skin), which a ghost exchange with the neighbours alone could not cover.
+Decomposition readDecomposition(caseio::CaseDirectory const& run, Box const& box, ParticleArrays const& grains,
+                                double reach, std::ostream& log);
+
+/// The interaction range plus the skin of a case: 2 R_max + d_rupt (wet) + the Verlet skin.
+double interactionReach(caseio::CaseDirectory const& run, ParticleArrays const& grains, std::ostream& log);
+
+/// processor<k>/ of the case.
+std::filesystem::path processorDir(caseio::CaseDirectory const& run, int k);
+
+struct DecomposeOptions {
+    caseio::TimeSelection times = caseio::TimeSelection::latest();
+    bool force = false;  ///< replace existing processor folders
+};
+
+/// decomposeCase: writes processor0/ ... processorN-1/, each with the selected time folders of its
+/// own grains and contact history (particles.vtp, contacts.vtp, the field data of the original
+/// frame) and constant/decomposition (its place in the cut). Nothing is written unless every
+/// selected folder reads and every check passes; existing processor folders need `force`.
+int runDecomposeCase(caseio::CaseDirectory const& run, std::ostream& log, DecomposeOptions const& options);
+
+/// reconstructCase: merges the processor folders' selected times (default: all of processor0's)
+/// into time folders of the serial layout, grains sorted by id and every pair once, and brings the
+/// .pvd collections up to date. InputError where a processor folder is missing, lacks a time, or
+/// two of them hold the same grain or pair.
+int runReconstructCase(caseio::CaseDirectory const& run, std::ostream& log, caseio::TimeSelection const& times);
+
+}  // namespace dem::app
