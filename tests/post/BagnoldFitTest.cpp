@@ -109,4 +109,17 @@ TEST(BagnoldFit, TooFewPointsOrBadInputIsRefused) {
     EXPECT_THROW(fitBagnold(z, withNan, 6, 0.5), std::invalid_argument);
 }
 
+TEST(BagnoldFit, AnExclusionThatLeavesNothingSaysSoWithoutAnInvertedRange) {
+    auto const z = centres(3, 3);
+    std::vector<double> const v(z.size(), 1.0);
+    try {
+        (void)fitBagnold(z, v, 3, 2.0);  // 2 <d> off each end of a 3 <d> flow: nothing between
+        FAIL() << "a fit with nothing to fit succeeded";
+    } catch (std::invalid_argument const& e) {
+        std::string const message = e.what();
+        EXPECT_NE(message.find("leaves nothing to fit"), std::string::npos) << message;
+        EXPECT_EQ(message.find("between 2 and 1"), std::string::npos) << message;
+    }
+}
+
 }  // namespace

@@ -54,4 +54,23 @@ TEST(PlainTable, BadTablesAreInputErrorsWithTheirLine) {
     for (auto const& f : {noHeader, badRow, shortRow}) fs::remove(f);
 }
 
+TEST(PlainTable, NonFiniteValuesAndRowsOutOfOrderAreFoundWithTheirLine) {
+    fs::path const file = write("order.dat", "# time e\n0 1\n2 nan\n1 3\n");
+    auto const table = readPlainTable(file, "e.dat");
+    auto const messageOf = [](auto&& f) {
+        try {
+            f();
+        } catch (dem::caseio::InputError const& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NO_THROW(table.requireFinite("time"));
+    EXPECT_NE(messageOf([&] { table.requireFinite("e"); }).find("e.dat:3: e is nan"), std::string::npos);
+    EXPECT_NE(messageOf([&] { table.requireNonDecreasing("time"); }).find("e.dat:4: time 1 is below the row before (2, line 3)"),
+              std::string::npos)
+        << messageOf([&] { table.requireNonDecreasing("time"); });
+    fs::remove(file);
+}
+
 }  // namespace
