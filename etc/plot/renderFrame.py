@@ -116,7 +116,7 @@ def scalar_bar(table):
     return bar
 
 
-def caption(text, position=(0.015, 0.93), size=20):
+def caption(text, position=(0.015, 0.93), size=16):
     actor = vtk.vtkTextActor()
     actor.SetInput(text)
     actor.GetTextProperty().SetFontSize(size)
@@ -262,7 +262,7 @@ class Picture:
         self.renderer.AddActor(prop)
 
     def caption(self, text):
-        self.top.AddViewProp(caption(text, (0.012, 0.25), 20))
+        self.top.AddViewProp(caption(text, (0.012, 0.25), 16))
 
     def colour_bar(self, table, title):
         self.bottom.AddViewProp(scalar_bar(table))
