@@ -243,6 +243,22 @@ void checkArrayTypes(std::filesystem::path const& file, std::string_view head) {
     }
 }
 
+/// The counts a Piece declares (NumberOfPoints, NumberOfLines, ...) against what the file can hold:
+/// VTK allocates them before it reads a value, so a damaged count (4e12 points in a 1 kB file)
+/// would ask for terabytes. Each point or cell needs at least a 4-byte value, compressed at most
+/// at zlib's largest ratio (about 1032:1).
+void checkDeclaredCounts(std::filesystem::path const& file, std::string_view head, std::size_t fileSize) {
+    static std::regex const count(R"re(NumberOf(Points|Verts|Lines|Strips|Polys)\s*=\s*"\s*([0-9]{1,30})\s*")re");
+    double const room = 1032.0 * static_cast<double>(fileSize) / 4.0 + 1024.0;
+    for (std::cregex_iterator m(head.data(), head.data() + head.size(), count), last; m != last; ++m) {
+        if (std::stod((*m)[2].str()) > room) {
+            fail(file, "cannot read file (not a VTK XML PolyData file or truncated); it declares " + (*m)[2].str() + " " +
+                           std::string((*m)[1].str() == "Points" ? "points" : "cells") + ", more than a file of " +
+                           std::to_string(fileSize) + " bytes can hold");
+        }
+    }
+}
+
 void checkAppendedSizes(std::filesystem::path const& file, std::string const& text) {
     std::size_t const appended = text.find("<AppendedData");
     if (appended == std::string::npos) return;
@@ -299,6 +315,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(std::filesystem::path const& file) {
         fail(file, "cannot read file (it is VTK XML " + type + ", expected PolyData)");
     }
     checkArrayTypes(file, std::string_view(text).substr(0, text.find("<AppendedData")));
+    checkDeclaredCounts(file, std::string_view(text).substr(0, text.find("<AppendedData")), text.size());
     checkAppendedSizes(file, text);
     text = withAttributeBlocks(std::move(text));
     silenceVtkConsole();
