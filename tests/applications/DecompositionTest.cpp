@@ -5,11 +5,14 @@
 
 #include "ApplicationTestSupport.hpp"
 
+#include "dem/app/Decomposition.hpp"
 #include "dem/caseio/CaseDirectory.hpp"
+#include "dem/caseio/Dictionary.hpp"
 #include "dem/core/Box.hpp"
 #include "dem/vtkio/ContactFile.hpp"
 #include "dem/vtkio/ParticleFile.hpp"
 
+#include <cmath>
 #include <map>
 #include <regex>
 #include <set>
@@ -98,6 +101,29 @@ TEST_F(Decomposition, EachGrainAndPairIsInOneSubdomainAndTheReconstructionIsTheO
     for (auto const& [smaller, holders] : heldBy) {
         for (int const k : holders) EXPECT_EQ(subdomainOf.at(smaller), k) << "the pairs of grain " << smaller;
     }
+
+    // The ghosts each subdomain would need, against a count of our own: the grains of the other
+    // subdomains whose periodic distance (x and y) to its quarter of the box is below the
+    // interaction range plus skin, 2 R + d_rupt + skin = 1.6 + 0.16 + 0.16 mm.
+    double const reach = 2 * 0.0008 + 0.1 * 1.6e-3 + 0.1 * 2 * 0.0008;
+    auto const periodicGap = [](double x, double lo, double hi) {
+        double const into = std::fmod(std::fmod(x - lo, period) + period, period);  // x - lo wrapped into [0, L)
+        if (into < hi - lo) return 0.0;
+        return std::min(into - (hi - lo), period - into);
+    };
+    for (int k = 0; k < 4; ++k) {
+        double const x0 = (k % 2) * period / 2, y0 = (k / 2) * period / 2;
+        long ghosts = 0;
+        for (dem::Index i = 0; i < original.particles.size(); ++i) {
+            if (subdomainOf.at(original.particles.id[static_cast<std::size_t>(i)]) == k) continue;
+            double const gx = periodicGap(original.particles.position(0, i), x0, x0 + period / 2);
+            double const gy = periodicGap(original.particles.position(1, i), y0, y0 + period / 2);
+            if (gx * gx + gy * gy < reach * reach) ++ghosts;
+        }
+        auto const place = dem::caseio::Dictionary::read(c_.path() / ("processor" + std::to_string(k)) / "constant" / "decomposition");
+        EXPECT_EQ(place.integer("ghosts"), ghosts) << "subdomain " << k;
+        EXPECT_GT(ghosts, 0);
+    }
     EXPECT_EQ(subdomainOf.size(), where.size());
     EXPECT_EQ(seenPairs.size(), static_cast<std::size_t>(pairs.size()));
 
@@ -153,6 +179,31 @@ TEST_F(Decomposition, EachGrainAndPairIsInOneSubdomainAndTheReconstructionIsTheO
         dem::Index const j = rows.at(a.id[static_cast<std::size_t>(i)]);
         EXPECT_TRUE(a.position.col(i) == b.position.col(j) && a.velocity.col(i) == b.velocity.col(j)) << a.id[i];
     }
+}
+
+TEST(DecompositionGhosts, AHandMadeLayoutNeedsTheGhostsCountedByHand) {
+    // A periodic 10 x 10 box cut 2 x 2 (regions 5 wide), reach 1.
+    dem::app::Decomposition cut;
+    cut.subdomains = 4;
+    cut.n = {2, 2};
+    cut.width = {5.0, 5.0};
+    dem::Box const box{10.0, 10.0};
+    std::vector<Eigen::Vector3d> const at = {
+        {0.5, 2.5, 0},   // 0: 0.5 from region 1 across the seam x = 0
+        {4.5, 4.5, 0},   // 0: 0.5 from regions 1 and 2, 0.71 from region 3's corner
+        {4.2, 4.2, 0},   // 0: 0.8 from regions 1 and 2, 1.13 from region 3's corner: not its ghost
+        {2.5, 2.5, 0},   // 0: nobody's ghost
+        {4.05, 2.5, 0},  // 0: 0.95 from region 1
+        {9.9, 9.9, 0}};  // 3: 0.1 from regions 1 and 2 across a seam, 0.14 from region 0 across both
+    dem::ParticleArrays grains;
+    grains.resize(static_cast<dem::Index>(at.size()));
+    for (std::size_t k = 0; k < at.size(); ++k) {
+        grains.position.col(static_cast<dem::Index>(k)) = at[k];
+        grains.id[k] = static_cast<dem::GrainId>(k);
+    }
+    auto const counted = dem::app::countGhosts(cut, grains, box, 1.0);
+    EXPECT_EQ(counted.ghosts, (std::vector<dem::Index>{1, 5, 3, 1}));
+    EXPECT_EQ(counted.sources, (std::vector<int>{1, 2, 2, 1}));
 }
 
 TEST_F(Decomposition, ADecompositionThatCannotWorkIsRefusedAndNothingIsWritten) {

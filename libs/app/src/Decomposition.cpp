@@ -35,6 +35,48 @@ int Decomposition::of(Eigen::Vector3d const& wrapped) const {
     return cell[0] + n[0] * cell[1];
 }
 
+std::vector<int> Decomposition::within(Eigen::Vector3d const& wrapped, Box const& box, double reach) const {
+    int const own = of(wrapped);
+    double const period[2] = {box.periodX, box.periodY};
+    std::vector<int> found;
+    for (int j = 0; j < n[1]; ++j) {
+        for (int i = 0; i < n[0]; ++i) {
+            int const k = i + n[0] * j;
+            if (k == own) continue;
+            // The distance from the position to the region [lo, hi) in x and in y, through the
+            // nearest periodic image where the direction is periodic.
+            double squared = 0.0;
+            for (int d = 0; d < 2; ++d) {
+                auto const D = static_cast<std::size_t>(d);
+                double const lo = lower[D] + (d == 0 ? i : j) * width[D], hi = lo + width[D];
+                double gap = std::max({0.0, lo - wrapped[d], wrapped[d] - hi});
+                if (period[d] > 0.0) {
+                    gap = std::min({gap, std::max({0.0, lo - (wrapped[d] + period[d]), wrapped[d] + period[d] - hi}),
+                                    std::max({0.0, lo - (wrapped[d] - period[d]), wrapped[d] - period[d] - hi})});
+                }
+                squared += gap * gap;
+            }
+            if (squared < reach * reach) found.push_back(k);
+        }
+    }
+    return found;
+}
+
+GhostCounts countGhosts(Decomposition const& cut, ParticleArrays const& grains, Box const& box, double reach) {
+    GhostCounts c{std::vector<Index>(static_cast<std::size_t>(cut.subdomains), 0), {}};
+    std::vector<std::set<int>> from(static_cast<std::size_t>(cut.subdomains));
+    for (Index i = 0; i < grains.size(); ++i) {
+        Eigen::Vector3d const r = box.wrap(grains.position.col(i));
+        int const own = cut.of(r);
+        for (int const k : cut.within(r, box, reach)) {
+            ++c.ghosts[static_cast<std::size_t>(k)];
+            from[static_cast<std::size_t>(k)].insert(own);
+        }
+    }
+    for (auto const& f : from) c.sources.push_back(static_cast<int>(f.size()));
+    return c;
+}
+
 fs::path processorDir(caseio::CaseDirectory const& run, int k) { return run.root() / ("processor" + std::to_string(k)); }
 
 double interactionReach(caseio::CaseDirectory const& run, ParticleArrays const& grains, std::ostream& log) {
@@ -216,6 +258,7 @@ int runDecomposeCase(caseio::CaseDirectory const& run, std::ostream& log, Decomp
     double const reach = interactionReach(run, first, log);
     Decomposition const cut = readDecomposition(run, box, first, reach, log);
 
+    GhostCounts const ghosts = countGhosts(cut, first, box, reach);
     std::vector<std::vector<std::string>> written(static_cast<std::size_t>(cut.subdomains));
     std::vector<caseio::AtomicDirectory> folders;
     std::vector<Index> grainsOf(static_cast<std::size_t>(cut.subdomains), 0);
@@ -258,6 +301,8 @@ int runDecomposeCase(caseio::CaseDirectory const& run, std::ostream& log, Decomp
         place.set("lower", Eigen::Vector3d(cut.lower[0] + i * cut.width[0], cut.lower[1] + j * cut.width[1], 0.0));
         place.set("upper", Eigen::Vector3d(cut.lower[0] + (i + 1) * cut.width[0], cut.lower[1] + (j + 1) * cut.width[1], 0.0));
         place.set("grains", static_cast<std::int64_t>(grainsOf[K]));
+        place.set("ghosts", static_cast<std::int64_t>(ghosts.ghosts[K]));
+        place.set("ghostSources", static_cast<std::int64_t>(ghosts.sources[K]));
         fs::create_directories(folders[K].staging() / "constant");
         place.write(folders[K].staging() / "constant" / "decomposition", "decomposition", "constant");
         updateProcessorCollections(folders[K].staging());
@@ -266,6 +311,12 @@ int runDecomposeCase(caseio::CaseDirectory const& run, std::ostream& log, Decomp
     for (auto const& [k, path] : existing) {
         if (k >= cut.subdomains) fs::remove_all(path);  // from a decomposition into more
     }
+    auto const [fewest, most] = std::minmax_element(ghosts.ghosts.begin(), ghosts.ghosts.end());
+    double const own = static_cast<double>(first.size()) / cut.subdomains;
+    log << "decomposeCase: ghost grains a parallel run would exchange (" << times.front().name << "): " << *fewest << " to "
+        << *most << " per subdomain (" << 100.0 * static_cast<double>(*most) / own << " % of a subdomain's mean "
+        << own << " grains at most), from up to "
+        << *std::max_element(ghosts.sources.begin(), ghosts.sources.end()) << " neighbouring subdomains\n";
     log << "decomposeCase: " << frames.size() << " time folder(s) (" << times.front().name
         << (times.size() > 1 ? " ... " + times.back().name : std::string()) << ") into " << cut.subdomains << " subdomains ("
         << cut.n[0] << " x " << cut.n[1] << ", " << cut.width[0] << " x " << cut.width[1]

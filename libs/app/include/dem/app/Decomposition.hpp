@@ -16,6 +16,7 @@
 #include <array>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace dem::app {
 
@@ -27,7 +28,20 @@ struct Decomposition {
 
     /// The subdomain of a position (wrapped into the periodic box).
     int of(Eigen::Vector3d const& wrapped) const;
+
+    /// The subdomains other than its own within `reach` of a position (wrapped) in x and y,
+    /// across periodic seams where `box` has them: those that need the grain as a ghost.
+    std::vector<int> within(Eigen::Vector3d const& wrapped, Box const& box, double reach) const;
 };
+
+/// What a parallel run would exchange: for each subdomain, the ghost grains it needs (other
+/// subdomains' grains within the interaction range plus skin of its region) and the subdomains
+/// they come from.
+struct GhostCounts {
+    std::vector<Index> ghosts;
+    std::vector<int> sources;
+};
+GhostCounts countGhosts(Decomposition const& cut, ParticleArrays const& grains, Box const& box, double reach);
 
 /// system/decomposeParDict: `numberOfSubdomains N; method simple; n (nx ny 1);` (n may also sit in
 /// a `simpleCoeffs { }` sub-dictionary, as OpenFOAM writes it). The cut spans the period in a
