@@ -85,7 +85,7 @@ double interactionReach(caseio::CaseDirectory const& run, ParticleArrays const& 
     CapillaryProperties const capillary = readCapillaryProperties(run, sampleMeans(grains).meanDiameter, quiet);
     (void)log;
     double const skin = control.skinFactor * 2.0 * grains.radius.minCoeff();
-    return 2.0 * grains.radius.maxCoeff() + (capillary.wet() ? capillary.ruptureDistance() : 0.0) + skin;
+    return capillary.interactionRange(grains.radius.maxCoeff()) + skin;
 }
 
 Decomposition readDecomposition(caseio::CaseDirectory const& run, Box const& box, ParticleArrays const& grains,
@@ -155,14 +155,7 @@ Frame readFrame(caseio::TimeFolder const& folder, std::string const& label, bool
     f.grains = vtkio::readParticles(particles);
     if (fs::exists(folder.path / "contacts.vtp")) {
         f.contacts = vtkio::readContactsFrame(folder.path / "contacts.vtp");
-        for (auto const& ids : ownGrains ? f.contacts->contacts.ids : std::vector<std::array<GrainId, 2>>{}) {
-            for (GrainId const g : ids) {
-                if (f.grains.particles.find(g) < 0) {
-                    throw InputError(label + "/contacts.vtp: a pair names grain " + std::to_string(g) +
-                                     ", which is not in particles.vtp");
-                }
-            }
-        }
+        if (ownGrains) requirePairsOfGrains(f.contacts->contacts, f.grains.particles, label + "/contacts.vtp");
     }
     return f;
 }

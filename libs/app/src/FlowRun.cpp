@@ -245,8 +245,7 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
     double const dt = control.deltaT;
 
     // Minimum image needs every interaction shorter than half a period.
-    double const reach = capillary.wet() ? capillary.ruptureDistance() : 0.0;
-    double const range = 2.0 * p.radius.maxCoeff() + reach;
+    double const range = capillary.interactionRange(p.radius.maxCoeff());
     for (auto [period, axis] : {std::pair{box.periodX, "x"}, std::pair{box.periodY, "y"}}) {
         if (period > 0.0 && period <= 2.0 * range) {
             std::ostringstream s;
@@ -310,7 +309,7 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
 
     solver::RunControl rc;
     rc.deltaT = dt;
-    rc.endStep = scene.step + std::llround((control.endTime - t0) / dt);
+    rc.endStep = scene.step + std::llround(steps);
     bool const writeByTime = control.writeControl != "timeStep";
     if (writeByTime) {
         // At the step nearest each multiple of writeInterval: no drift where it is no whole number of steps.

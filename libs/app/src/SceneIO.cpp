@@ -84,14 +84,9 @@ solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::o
     fs::path const contactsFile = folder.path / "contacts.vtp";
     if (fs::exists(contactsFile)) {
         scene.history = vtkio::readContacts(contactsFile);
+        requirePairsOfGrains(scene.history, p, folder.name + "/contacts.vtp");
         for (Index k = 0; k < scene.history.size(); ++k) {
             auto const& ids = scene.history.ids[static_cast<std::size_t>(k)];
-            for (auto const gid : ids) {
-                if (p.find(gid) < 0) {
-                    throw caseio::InputError(folder.name + "/contacts.vtp: pair " + std::to_string(k) + " names grain " +
-                                             std::to_string(gid) + ", which is not in particles.vtp");
-                }
-            }
             // A spring is the tangential displacement stored while a contact sticks: the Coulomb
             // cap keeps it far below the grains' size, so one longer than both diameters is not a
             // state any run wrote (its force would overflow at the first step).
@@ -110,6 +105,17 @@ solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::o
             << " (tangential springs and liquid bridges start from zero)\n";
     }
     return scene;
+}
+
+void requirePairsOfGrains(ContactArrays const& history, ParticleArrays const& grains, std::string const& label) {
+    for (Index k = 0; k < history.size(); ++k) {
+        for (auto const gid : history.ids[static_cast<std::size_t>(k)]) {
+            if (grains.find(gid) < 0) {
+                throw caseio::InputError(label + ": pair " + std::to_string(k) + " names grain " + std::to_string(gid) +
+                                         ", which is not in particles.vtp");
+            }
+        }
+    }
 }
 
 TimeFolderWriter::TimeFolderWriter(caseio::CaseDirectory const& run, ControlSettings const& control)

@@ -17,6 +17,10 @@ namespace dem::app {
 /// Checks that every pair names two grains of the particles file. Masses are not set.
 solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::ostream& log);
 
+/// InputError "<label>: pair k names grain g, which is not in particles.vtp" unless every pair of
+/// `history` joins two grains of `grains`.
+void requirePairsOfGrains(ContactArrays const& history, ParticleArrays const& grains, std::string const& label);
+
 /// Writes each frame as a time folder of the case.
 class TimeFolderWriter {
 public:
