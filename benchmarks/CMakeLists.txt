@@ -14,3 +14,7 @@ endif()
 
 add_executable(workPrecision WorkPrecision.cpp)
 target_link_libraries(workPrecision PRIVATE dem::solver)
+
+# ghostCounts: the ghosts a decomposition of the chute would exchange (docs/studies/decomposition).
+add_executable(ghostCounts GhostCounts.cpp)
+target_link_libraries(ghostCounts PRIVATE dem::application dem::setup)
