@@ -29,6 +29,7 @@ using caseio::Range;
 int Decomposition::of(Eigen::Vector3d const& wrapped) const {
     int cell[2] = {0, 0};
     for (int d = 0; d < 2; ++d) {
+        if (n[static_cast<std::size_t>(d)] == 1) continue;  // not cut (an open direction may have no width)
         double const at = std::floor((wrapped[d] - lower[d]) / width[d]);
         cell[d] = static_cast<int>(std::clamp(at, 0.0, static_cast<double>(n[d] - 1)));
     }
