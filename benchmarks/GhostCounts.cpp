@@ -84,11 +84,10 @@ int main(int argc, char* argv[]) {
             auto const start = std::chrono::steady_clock::now();
             auto const counted = dem::app::countGhosts(cut, s.grains, s.box, reach);
             double const seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::vector<dem::Index> own(static_cast<std::size_t>(cut.subdomains), 0);
-            for (dem::Index i = 0; i < s.grains.size(); ++i) ++own[static_cast<std::size_t>(cut.of(s.grains.position.col(i)))];
             double fraction = 0.0;
-            for (std::size_t k = 0; k < own.size(); ++k) {
-                fraction = std::max(fraction, static_cast<double>(counted.ghosts[k]) / static_cast<double>(std::max<dem::Index>(1, own[k])));
+            for (std::size_t k = 0; k < counted.own.size(); ++k) {
+                fraction = std::max(fraction, static_cast<double>(counted.ghosts[k]) /
+                                                  static_cast<double>(std::max<dem::Index>(1, counted.own[k])));
             }
             double const mean = std::accumulate(counted.ghosts.begin(), counted.ghosts.end(), 0.0) / cut.subdomains;
             auto const most = *std::max_element(counted.ghosts.begin(), counted.ghosts.end());

@@ -202,6 +202,7 @@ TEST(DecompositionGhosts, AHandMadeLayoutNeedsTheGhostsCountedByHand) {
         grains.id[k] = static_cast<dem::GrainId>(k);
     }
     auto const counted = dem::app::countGhosts(cut, grains, box, 1.0);
+    EXPECT_EQ(counted.own, (std::vector<dem::Index>{5, 0, 0, 1}));
     EXPECT_EQ(counted.ghosts, (std::vector<dem::Index>{1, 5, 3, 1}));
     EXPECT_EQ(counted.sources, (std::vector<int>{1, 2, 2, 1}));
 }

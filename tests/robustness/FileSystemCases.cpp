@@ -47,32 +47,31 @@ std::vector<Input> const inputs = {{"wetFlowSolver", "system/controlDict"},
                                    {"layerProfile", "0/particles.vtp"},
                                    {"forcePdf", "0/contacts.vtp"}};
 
-TEST(FileSystemCases, AFifoIsRefusedAtOnceNotWaitedOn) {
+/// Each input in turn replaced by what `make` puts at its path: the run must end at once with one
+/// line naming the file and saying `what`, and leave the case as it was.
+template <class Make>
+void expectEachInputRefused(std::string const& name, Make&& make, std::string const& what) {
     for (auto const& input : inputs) {
         SCOPED_TRACE(input.application + " " + input.file);
-        TemporaryCase c("fifo");
+        TemporaryCase c(name);
         copyTutorial(c.path());
         fs::remove(c.path() / input.file);
-        ASSERT_EQ(::mkfifo((c.path() / input.file).c_str(), 0644), 0) << std::strerror(errno);
+        make(c.path() / input.file);
         auto const before = snapshot(c.path());
         Outcome const o = dem::test::runOnCase(input.application, c.path(), "", 20);
-        expectOneLineNaming(o, fs::path(input.file).filename().string(), "FIFO");
+        expectOneLineNaming(o, fs::path(input.file).filename().string(), what);
         EXPECT_EQ(snapshot(c.path()), before);
     }
 }
 
+TEST(FileSystemCases, AFifoIsRefusedAtOnceNotWaitedOn) {
+    expectEachInputRefused(
+        "fifo", [](fs::path const& at) { ASSERT_EQ(::mkfifo(at.c_str(), 0644), 0) << std::strerror(errno); }, "FIFO");
+}
+
 TEST(FileSystemCases, ALinkToAnEndlessDeviceIsRefusedNotRead) {
-    for (auto const& input : inputs) {
-        SCOPED_TRACE(input.application + " " + input.file);
-        TemporaryCase c("devzero");
-        copyTutorial(c.path());
-        fs::remove(c.path() / input.file);
-        fs::create_symlink("/dev/zero", c.path() / input.file);
-        auto const before = snapshot(c.path());
-        Outcome const o = dem::test::runOnCase(input.application, c.path(), "", 20);
-        expectOneLineNaming(o, fs::path(input.file).filename().string(), "character device");
-        EXPECT_EQ(snapshot(c.path()), before);
-    }
+    expectEachInputRefused(
+        "devzero", [](fs::path const& at) { fs::create_symlink("/dev/zero", at); }, "character device");
 }
 
 TEST(FileSystemCases, ADanglingLinkIsNamedAsSuch) {

@@ -64,11 +64,13 @@ std::vector<int> Decomposition::within(Eigen::Vector3d const& wrapped, Box const
 }
 
 GhostCounts countGhosts(Decomposition const& cut, ParticleArrays const& grains, Box const& box, double reach) {
-    GhostCounts c{std::vector<Index>(static_cast<std::size_t>(cut.subdomains), 0), {}};
-    std::vector<std::set<int>> from(static_cast<std::size_t>(cut.subdomains));
+    auto const count = static_cast<std::size_t>(cut.subdomains);
+    GhostCounts c{std::vector<Index>(count, 0), std::vector<Index>(count, 0), {}};
+    std::vector<std::set<int>> from(count);
     for (Index i = 0; i < grains.size(); ++i) {
         Eigen::Vector3d const r = box.wrap(grains.position.col(i));
         int const own = cut.of(r);
+        ++c.own[static_cast<std::size_t>(own)];
         for (int const k : cut.within(r, box, reach)) {
             ++c.ghosts[static_cast<std::size_t>(k)];
             from[static_cast<std::size_t>(k)].insert(own);
@@ -80,11 +82,9 @@ GhostCounts countGhosts(Decomposition const& cut, ParticleArrays const& grains, 
 
 fs::path processorDir(caseio::CaseDirectory const& run, int k) { return run.root() / ("processor" + std::to_string(k)); }
 
-double interactionReach(caseio::CaseDirectory const& run, ParticleArrays const& grains, std::ostream& log) {
+double interactionReach(caseio::CaseDirectory const& run, ControlSettings const& control, ParticleArrays const& grains) {
     std::ostringstream quiet;  // the settings' notes belong to the solver's run, not here
-    ControlSettings const control = readControl(run, quiet);
     CapillaryProperties const capillary = readCapillaryProperties(run, sampleMeans(grains).meanDiameter, quiet);
-    (void)log;
     double const skin = control.skinFactor * 2.0 * grains.radius.minCoeff();
     return capillary.interactionRange(grains.radius.maxCoeff()) + skin;
 }
@@ -249,13 +249,11 @@ int runDecomposeCase(caseio::CaseDirectory const& run, std::ostream& log, Decomp
     for (auto const& t : times) frames.push_back(readFrame(t, t.name));
     ParticleArrays first = frames.front().grains.particles;
     for (Index i = 0; i < first.size(); ++i) first.position.col(i) = box.wrap(first.position.col(i));
-    double const reach = interactionReach(run, first, log);
+    double const reach = interactionReach(run, control, first);
     Decomposition const cut = readDecomposition(run, box, first, reach, log);
 
     GhostCounts const ghosts = countGhosts(cut, first, box, reach);
-    std::vector<std::vector<std::string>> written(static_cast<std::size_t>(cut.subdomains));
     std::vector<caseio::AtomicDirectory> folders;
-    std::vector<Index> grainsOf(static_cast<std::size_t>(cut.subdomains), 0);
     for (int k = 0; k < cut.subdomains; ++k) folders.emplace_back(processorDir(run, k));
     for (Frame const& f : frames) {
         ParticleArrays const& all = f.grains.particles;
@@ -282,8 +280,6 @@ int runDecomposeCase(caseio::CaseDirectory const& run, std::ostream& log, Decomp
             fs::create_directories(folder);
             ContactArrays const mine = f.contacts ? subset(f.contacts->contacts, pairs[K]) : ContactArrays{};
             writeFrame(folder, subset(all, rows[K]), f.grains.hasForces, f.contacts ? &mine : nullptr, all, box, info, format);
-            written[K].push_back(f.folder.name);
-            grainsOf[K] = static_cast<Index>(rows[K].size());
         }
     }
     for (int k = 0; k < cut.subdomains; ++k) {
@@ -294,7 +290,7 @@ int runDecomposeCase(caseio::CaseDirectory const& run, std::ostream& log, Decomp
         int const i = k % cut.n[0], j = k / cut.n[0];
         place.set("lower", Eigen::Vector3d(cut.lower[0] + i * cut.width[0], cut.lower[1] + j * cut.width[1], 0.0));
         place.set("upper", Eigen::Vector3d(cut.lower[0] + (i + 1) * cut.width[0], cut.lower[1] + (j + 1) * cut.width[1], 0.0));
-        place.set("grains", static_cast<std::int64_t>(grainsOf[K]));
+        place.set("grains", static_cast<std::int64_t>(ghosts.own[K]));
         place.set("ghosts", static_cast<std::int64_t>(ghosts.ghosts[K]));
         place.set("ghostSources", static_cast<std::int64_t>(ghosts.sources[K]));
         fs::create_directories(folders[K].staging() / "constant");
@@ -315,7 +311,7 @@ int runDecomposeCase(caseio::CaseDirectory const& run, std::ostream& log, Decomp
         << (times.size() > 1 ? " ... " + times.back().name : std::string()) << ") into " << cut.subdomains << " subdomains ("
         << cut.n[0] << " x " << cut.n[1] << ", " << cut.width[0] << " x " << cut.width[1]
         << " m each; interaction range plus skin " << reach << " m); grains per subdomain:";
-    for (Index const g : grainsOf) log << " " << g;
+    for (Index const g : ghosts.own) log << " " << g;
     log << "\n";
     return 0;
 }

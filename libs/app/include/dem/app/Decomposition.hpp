@@ -8,6 +8,7 @@
 /// fixed, whose wrapped position lies in column i and row j. A contact's history (spring, bridge)
 /// has one owner: the subdomain of the pair's grain with the smaller id.
 
+#include "dem/app/CaseSettings.hpp"
 #include "dem/caseio/CaseDirectory.hpp"
 #include "dem/caseio/TimeSelection.hpp"
 #include "dem/core/Box.hpp"
@@ -34,10 +35,11 @@ struct Decomposition {
     std::vector<int> within(Eigen::Vector3d const& wrapped, Box const& box, double reach) const;
 };
 
-/// What a parallel run would exchange: for each subdomain, the ghost grains it needs (other
-/// subdomains' grains within the interaction range plus skin of its region) and the subdomains
-/// they come from.
+/// What a parallel run would exchange: for each subdomain, its own grains, the ghost grains it
+/// needs (other subdomains' grains within the interaction range plus skin of its region) and the
+/// subdomains they come from.
 struct GhostCounts {
+    std::vector<Index> own;
     std::vector<Index> ghosts;
     std::vector<int> sources;
 };
@@ -51,8 +53,9 @@ GhostCounts countGhosts(Decomposition const& cut, ParticleArrays const& grains, 
 Decomposition readDecomposition(caseio::CaseDirectory const& run, Box const& box, ParticleArrays const& grains,
                                 double reach, std::ostream& log);
 
-/// The interaction range plus the skin of a case: 2 R_max + d_rupt (wet) + the Verlet skin.
-double interactionReach(caseio::CaseDirectory const& run, ParticleArrays const& grains, std::ostream& log);
+/// The interaction range plus the skin of a case: 2 R_max + d_rupt (wet, from
+/// constant/capillaryProperties) + the Verlet skin of `control`.
+double interactionReach(caseio::CaseDirectory const& run, ControlSettings const& control, ParticleArrays const& grains);
 
 /// processor<k>/ of the case.
 std::filesystem::path processorDir(caseio::CaseDirectory const& run, int k);
