@@ -40,6 +40,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP COMPONENTS CXX)  # optional: threads in the pair loop and the integrator
+find_package(MPI COMPONENTS CXX)     # optional: wetFlowSolver -parallel (Open MPI, libopenmpi-dev)
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 

@@ -1,8 +1,13 @@
 # One target per library; dependencies run one way (docs/developer/architecture.md):
 # core <- contact, neighbour, boundary, integrate <- solver; core <- setup;
-# core <- caseio <- vtkio, post; applications <- all.
-set(DEM_LIB_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post app
+# core <- caseio <- vtkio, post; app <- parallel (MPI); applications <- all.
+set(DEM_LIB_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post app parallel
     CACHE STRING "The library folders to build (all by default; for partial developer builds)")
+# A build folder configured before libs/parallel existed keeps the old default in its cache: give it the new one.
+if(DEM_LIB_FOLDERS STREQUAL "core;contact;neighbour;boundary;integrate;setup;solver;caseio;vtkio;post;app")
+  set(DEM_LIB_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post app parallel
+      CACHE STRING "The library folders to build (all by default; for partial developer builds)" FORCE)
+endif()
 foreach(lib ${DEM_LIB_FOLDERS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
     add_subdirectory(${lib})

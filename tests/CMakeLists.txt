@@ -14,13 +14,18 @@ function(dem_add_test folder name)
                        PROPERTIES LABELS ${folder})
 endfunction()
 
-set(DEM_TEST_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post applications etc tutorials robustness docs
+set(DEM_TEST_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post applications etc tutorials robustness docs parallel
     CACHE STRING "The test folders to build (all by default)")
 # A build folder configured before docs/ existed keeps the old default in its cache: give it the new one.
 if(DEM_TEST_FOLDERS STREQUAL "core;contact;neighbour;boundary;integrate;setup;solver;caseio;vtkio;post;applications;etc;tutorials;robustness")
   set(DEM_TEST_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post applications etc tutorials robustness docs
       CACHE STRING "The test folders to build (all by default)" FORCE)
 endif()
+if(DEM_TEST_FOLDERS STREQUAL "core;contact;neighbour;boundary;integrate;setup;solver;caseio;vtkio;post;applications;etc;tutorials;robustness;docs")
+  set(DEM_TEST_FOLDERS core contact neighbour boundary integrate setup solver caseio vtkio post applications etc tutorials robustness docs parallel
+      CACHE STRING "The test folders to build (all by default)" FORCE)
+endif()
+set(dem_test_needs_parallel dem::parallel)
 # The library each test folder needs: a partial developer build (DEM_LIB_FOLDERS) skips the rest.
 set(dem_test_needs_applications dem::application)
 set(dem_test_needs_robustness dem::application)

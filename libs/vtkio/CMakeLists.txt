@@ -5,7 +5,8 @@ add_library(dem_vtkio
   src/ContactFile.cpp
   src/NumericArrays.cpp
   src/ParticleFile.cpp
-  src/PolyDataFile.cpp)
+  src/PolyDataFile.cpp
+  src/Pieces.cpp)
 add_library(dem::vtkio ALIAS dem_vtkio)
 target_include_directories(dem_vtkio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dem_vtkio PUBLIC dem::core dem::caseio PRIVATE ${VTK_LIBRARIES})

@@ -6,3 +6,9 @@ foreach(allrun ${tutorialAllruns})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR} ${tutorial})
   set_tests_properties(tutorials:${tutorial} PROPERTIES LABELS tutorials TIMEOUT 600)
 endforeach()
+# The wet study decomposed: each angle on two MPI processes (decomposeCase, mpirun, reconstructCase).
+if(TARGET dem::parallel)
+  add_test(NAME tutorials:wetInclinedPlane-parallel
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR} wetInclinedPlane -parallel 2)
+  set_tests_properties(tutorials:wetInclinedPlane-parallel PROPERTIES LABELS "tutorials;parallel" TIMEOUT 900)
+endif()

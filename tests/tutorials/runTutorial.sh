@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# Run tutorials/<name>/Allrun -test in a fresh copy and check what it leaves: every log without an
-# error, the time folders listed in particles.pvd, Allrun -analyse where it has one (the same
-# comparison table again), the Allclean that empties the case again.
+# Run tutorials/<name>/Allrun -test [OPTIONS] in a fresh copy and check what it leaves: every log
+# without an error, the time folders listed in particles.pvd, Allrun -analyse where it has one (the
+# same comparison table again), the Allclean that empties the case again.
+#   runTutorial.sh PROJECT NAME [Allrun options, e.g. -parallel 2]
 set -u
 project="$1"
 name="$2"
+shift 2
+options=("$@")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export DEM_PROJECT_DIR="$project"
 cp -r "$project/tutorials/$name" "$work/$name"
 cd "$work/$name" || exit 1
-if ! ./Allrun -test; then
-    echo "FAIL: tutorials/$name/Allrun -test failed"; find . -name 'log.*' -type f -exec tail -n 20 {} + 2>/dev/null; exit 1
+if ! ./Allrun -test "${options[@]}"; then
+    echo "FAIL: tutorials/$name/Allrun -test ${options[*]} failed"; find . -name 'log.*' -type f -exec tail -n 20 {} + 2>/dev/null; exit 1
 fi
 status=0
 # A tutorial may hold several cases (wetInclinedPlane: sample/, alpha23/ ...): every log and every
@@ -42,5 +45,5 @@ if grep -q '^#   ./Allrun -analyse' Allrun; then
 fi
 ./Allclean
 [ -z "$(find . -name particles.pvd -o -name postProcessing)" ] || { echo "FAIL: Allclean left output behind"; status=1; }
-[ $status -eq 0 ] && echo "ok - tutorials/$name/Allrun -test"
+[ $status -eq 0 ] && echo "ok - tutorials/$name/Allrun -test ${options[*]}"
 exit $status

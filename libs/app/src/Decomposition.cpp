@@ -162,17 +162,7 @@ Frame readFrame(caseio::TimeFolder const& folder, std::string const& label, bool
 }
 
 /// Row i of `from` into row j of `to` (every field a time folder holds).
-void copyRow(ParticleArrays const& from, Index i, ParticleArrays& to, Index j) {
-    to.position.col(j) = from.position.col(i);
-    to.velocity.col(j) = from.velocity.col(i);
-    to.angularVelocity.col(j) = from.angularVelocity.col(i);
-    to.force.col(j) = from.force.col(i);
-    to.torque.col(j) = from.torque.col(i);
-    to.radius[j] = from.radius[i];
-    to.id[static_cast<std::size_t>(j)] = from.id[static_cast<std::size_t>(i)];
-    to.fixed[static_cast<std::size_t>(j)] = from.fixed[static_cast<std::size_t>(i)];
-}
-
+void copyRow(ParticleArrays const& from, Index i, ParticleArrays& to, Index j) { copyGrain(from, i, to, j); }
 void copyRow(ContactArrays const& from, Index i, ContactArrays& to, Index j) {
     to.ids[static_cast<std::size_t>(j)] = from.ids[static_cast<std::size_t>(i)];
     to.normalForce[j] = from.normalForce[i];

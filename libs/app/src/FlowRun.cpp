@@ -2,18 +2,27 @@
 
 #include "dem/app/CaseSettings.hpp"
 #include "dem/app/ContactLawSelection.hpp"
+#include "dem/app/Decomposition.hpp"
+#include "dem/app/Parallel.hpp"
 #include "dem/app/SceneIO.hpp"
 #include "dem/core/SampleMeans.hpp"
 #include "dem/app/StabilityReport.hpp"
 #include "dem/caseio/AtomicFile.hpp"
+#include "dem/caseio/GuardedMain.hpp"
 #include "dem/caseio/InputError.hpp"
 #include "dem/caseio/InputFile.hpp"
 #include "dem/caseio/Table.hpp"
 #include "dem/solver/TimeLoop.hpp"
+#include "dem/vtkio/Collection.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <numeric>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -205,18 +214,23 @@ void checkInitialState(ParticleArrays const& p, ControlSettings const& control, 
     }
 }
 
-}  // namespace
+/// The case's settings that every start needs.
+struct FlowCase {
+    ControlSettings control;
+    GranularProperties granular;
+    GravitySettings gravity;
+    Box box;
+};
 
-int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, FlowRunOptions const& options) {
-    run.removeStaleTemporaries();
-    ControlSettings const control = readControl(run, log);
-    GranularProperties const granular = readGranularProperties(run, log);
-    GravitySettings const gravity = readGravity(run, log);
-    Box const box = readDomain(run, log);
+FlowCase readFlowCase(caseio::CaseDirectory const& run, std::ostream& log) {
+    return {readControl(run, log), readGranularProperties(run, log), readGravity(run, log), readDomain(run, log)};
+}
 
-    auto const times = run.times();
+/// The time folder to start from among `times` (those of the folder `where`): the latest, or
+/// startTime's (startFrom startTime).
+caseio::TimeFolder chooseStart(std::vector<caseio::TimeFolder> const& times, ControlSettings const& control, fs::path const& where) {
     if (times.empty()) {
-        throw InputError(run.root().string() +
+        throw InputError(where.string() +
                          ": no time folder to start from (expected 0/particles.vtp, written by baseGlue or by hand)");
     }
     caseio::TimeFolder start = times.back();
@@ -234,9 +248,24 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
             throw InputError(s.str());
         }
     }
-    log << "Starting from time folder " << start.name << "\n";
+    return start;
+}
 
-    solver::Scene scene = readScene(start, box, log);
+/// What the run needs besides the scene, once its start is checked.
+struct FlowStart {
+    CapillaryProperties capillary;
+    solver::RunControl rc;
+    double t0 = 0.0;
+};
+
+/// The scene's masses, the capillary law, the start's checks, the clock, the run's control and
+/// the start-up report; `writesTo` is the case whose time folders the run writes.
+FlowStart prepareStart(caseio::CaseDirectory const& run, caseio::CaseDirectory const& writesTo, FlowCase const& flow,
+                       solver::Scene& scene, caseio::TimeFolder const& start, std::ostream& log, FlowRunOptions const& options) {
+    ControlSettings const& control = flow.control;
+    GranularProperties const& granular = flow.granular;
+    GravitySettings const& gravity = flow.gravity;
+    Box const& box = flow.box;
     auto& p = scene.particles;
     p.setDensity(granular.density);
     scene.gravity = boundary::Gravity::inclined(gravity.magnitude, gravity.inclination);
@@ -302,8 +331,8 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
         throw InputError(s.str());
     }
 
-    if (auto const inTheWay = run.filesNamedLikeTimes(t0, control.endTime + dt); !inTheWay.empty()) {
-        throw InputError((run.root() / inTheWay.front()).string() +
+    if (auto const inTheWay = writesTo.filesNamedLikeTimes(t0, control.endTime + dt); !inTheWay.empty()) {
+        throw InputError((writesTo.root() / inTheWay.front()).string() +
                          ": a file named like a time folder that this run would write; move it away (nothing was written)");
     }
 
@@ -359,6 +388,381 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
     log << "\n"
         << std::flush;
 
+    return {capillary, rc, t0};
+}
+
+void logPhaseTimes(solver::PhaseTimes const& phases, long long builds, std::ostream& log) {
+    double total = 0.0;
+    for (double s : phases.seconds) total += s;
+    log << "Phase times:";
+    for (std::size_t k = 0; k < phases.seconds.size(); ++k) {
+        char cell[96];
+        std::snprintf(cell, sizeof cell, " %s %.3g s (%.0f%%)", solver::PhaseTimes::names[k], phases.seconds[k],
+                      total > 0 ? 100.0 * phases.seconds[k] / total : 0.0);
+        log << cell;
+    }
+    log << "; neighbour list built " << builds << " times\n";
+}
+
+std::function<void(solver::Progress const&)> progressLine(std::ostream& log) {
+    return [&log](solver::Progress const& pr) {
+        char line[512];
+        std::snprintf(line, sizeof line,
+                      "t = %.6g s  step %lld/%lld  KE* %.4g  contacts %zu  bridges %zu  h_max/d_min %.3g  wall %s  %.3g"
+                      " particle-steps/s  left %s\n",
+                      pr.time, static_cast<long long>(pr.step), static_cast<long long>(pr.endStep), pr.normalizedKE,
+                      pr.contacts, pr.bridges, pr.overlapOverMinDiameter, duration(pr.wallSeconds).c_str(),
+                      pr.particleStepsPerSecond, duration(pr.secondsLeft).c_str());
+        log << line << std::flush;
+    };
+}
+
+/// A scene as bytes for Parallel::allGather, and back (appended to `into`).
+template <class T>
+void putBytes(std::string& out, T const* data, std::size_t count) {
+    out.append(reinterpret_cast<char const*>(data), count * sizeof(T));
+}
+template <class T>
+void getBytes(std::string const& in, std::size_t& at, T* data, std::size_t count) {
+    if (at + count * sizeof(T) > in.size()) throw std::runtime_error("gathered scene shorter than its header says");
+    if (count > 0) std::memcpy(data, in.data() + at, count * sizeof(T));
+    at += count * sizeof(T);
+}
+
+std::string packScene(solver::Scene const& scene) {
+    auto const& p = scene.particles;
+    auto const& h = scene.history;
+    std::int64_t const header[2] = {p.size(), h.size()};
+    std::string out;
+    putBytes(out, header, 2);
+    for (Eigen::Matrix3Xd const* m : {&p.position, &p.velocity, &p.angularVelocity, &p.force, &p.torque}) {
+        putBytes(out, m->data(), static_cast<std::size_t>(m->size()));
+    }
+    putBytes(out, p.radius.data(), static_cast<std::size_t>(p.size()));
+    putBytes(out, p.id.data(), p.id.size());
+    putBytes(out, p.fixed.data(), p.fixed.size());
+    putBytes(out, h.ids.data(), h.ids.size());
+    putBytes(out, h.normalForce.data(), static_cast<std::size_t>(h.normalForce.size()));
+    putBytes(out, h.tangentialForce.data(), static_cast<std::size_t>(h.tangentialForce.size()));
+    putBytes(out, h.tangentialSpring.data(), static_cast<std::size_t>(h.tangentialSpring.size()));
+    putBytes(out, h.bridge.data(), h.bridge.size());
+    return out;
+}
+
+void appendScene(std::string const& in, solver::Scene& into) {
+    std::size_t at = 0;
+    std::int64_t header[2];
+    getBytes(in, at, header, 2);
+    auto& p = into.particles;
+    auto& h = into.history;
+    Index const n0 = p.size(), n = header[0], m0 = h.size(), m = header[1];
+    ParticleArrays q = p;
+    p.resize(n0 + n);
+    for (Eigen::Matrix3Xd ParticleArrays::*f :
+         {&ParticleArrays::position, &ParticleArrays::velocity, &ParticleArrays::angularVelocity, &ParticleArrays::force,
+          &ParticleArrays::torque}) {
+        (p.*f).leftCols(n0) = (q.*f);
+        getBytes(in, at, (p.*f).col(n0).data(), static_cast<std::size_t>(3 * n));
+    }
+    p.radius.head(n0) = q.radius;
+    getBytes(in, at, p.radius.data() + n0, static_cast<std::size_t>(n));
+    std::copy(q.id.begin(), q.id.end(), p.id.begin());
+    getBytes(in, at, p.id.data() + n0, static_cast<std::size_t>(n));
+    std::copy(q.fixed.begin(), q.fixed.end(), p.fixed.begin());
+    getBytes(in, at, p.fixed.data() + n0, static_cast<std::size_t>(n));
+    ContactArrays old = h;
+    h.resize(m0 + m);
+    std::copy(old.ids.begin(), old.ids.end(), h.ids.begin());
+    getBytes(in, at, h.ids.data() + m0, static_cast<std::size_t>(m));
+    h.normalForce.head(m0) = old.normalForce;
+    getBytes(in, at, h.normalForce.data() + m0, static_cast<std::size_t>(m));
+    h.tangentialForce.leftCols(m0) = old.tangentialForce;
+    getBytes(in, at, h.tangentialForce.data() + 3 * m0, static_cast<std::size_t>(3 * m));
+    h.tangentialSpring.leftCols(m0) = old.tangentialSpring;
+    getBytes(in, at, h.tangentialSpring.data() + 3 * m0, static_cast<std::size_t>(3 * m));
+    std::copy(old.bridge.begin(), old.bridge.end(), h.bridge.begin());
+    getBytes(in, at, h.bridge.data() + m0, static_cast<std::size_t>(m));
+}
+
+/// The subdomain's own grains and the pairs it owns (solver::ownsPair) of a frame of its arrays.
+solver::Frame ownPart(solver::Frame const& f, ParticleArrays& grains, Eigen::Matrix3Xd& force, ContactArrays& pairs) {
+    auto const& p = f.particles;
+    std::vector<Index> own;
+    for (Index i = 0; i < p.size(); ++i) {
+        if (!solver::isGhost(p.fixed[static_cast<std::size_t>(i)])) own.push_back(i);
+    }
+    auto const n = static_cast<Index>(own.size());
+    grains.resize(n);
+    force.resize(3, n);
+    for (Index k = 0; k < n; ++k) {
+        Index const i = own[static_cast<std::size_t>(k)];
+        copyGrain(p, i, grains, k);
+        force.col(k) = f.contactForce.col(i);
+    }
+    std::vector<Index> mine;
+    auto const& c = f.contacts;
+    for (Index k = 0; k < c.size(); ++k) {
+        auto const& ids = c.ids[static_cast<std::size_t>(k)];
+        Index const i = p.find(ids[0]), j = p.find(ids[1]);
+        if (solver::ownsPair(p.fixed[static_cast<std::size_t>(i)], ids[0], p.fixed[static_cast<std::size_t>(j)], ids[1])) {
+            mine.push_back(k);
+        }
+    }
+    auto const m = static_cast<Index>(mine.size());
+    pairs.resize(m);
+    for (Index k = 0; k < m; ++k) {
+        Index const q = mine[static_cast<std::size_t>(k)];
+        pairs.ids[static_cast<std::size_t>(k)] = c.ids[static_cast<std::size_t>(q)];
+        pairs.normalForce[k] = c.normalForce[q];
+        pairs.tangentialForce.col(k) = c.tangentialForce.col(q);
+        pairs.tangentialSpring.col(k) = c.tangentialSpring.col(q);
+        pairs.bridge[static_cast<std::size_t>(k)] = c.bridge[static_cast<std::size_t>(q)];
+    }
+    return solver::Frame{grains, force, pairs, f.box, f.time, f.step, f.originTime, f.originStep, &f.particles};
+}
+
+/// wetFlowSolver -parallel: this rank's subdomain of a decomposed case (docs/user/parallel.md).
+/// The checks of the start run on every rank over the whole scene, gathered, so that each rank
+/// reaches the serial run's settings, messages and decisions; rank 0 reports and writes the
+/// case's own outputs.
+int runFlowSolverParallel(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err,
+                          FlowRunOptions const& options, Parallel& parallel) {
+    int const rank = parallel.rank(), ranks = parallel.size();
+    bool const root = rank == 0;
+    std::ostringstream elsewhere;  // the other ranks' report goes nowhere
+    std::ostream& out = root ? log : elsewhere;
+    try {
+        FlowCase flow;
+        caseio::TimeFolder start;
+        solver::Scene local;
+        std::optional<caseio::CaseDirectory> processor;
+        parallel.agreeOn([&] {
+            if (root) run.removeStaleTemporaries();
+            flow = readFlowCase(run, out);
+            caseio::Dictionary const dict = run.systemDict("decomposeParDict");
+            auto const n = dict.integer("numberOfSubdomains", caseio::Range::closed(1, 1 << 20));
+            if (n != ranks) {
+                throw dict.errorAt("numberOfSubdomains", "'numberOfSubdomains' " + std::to_string(n) + " but the run has " +
+                                                            std::to_string(ranks) + " ranks (mpirun -np " +
+                                                            std::to_string(ranks) + "): run as many as the case has subdomains");
+            }
+            fs::path const folder = processorDir(run, rank);
+            if (!fs::is_directory(folder)) {
+                throw InputError(folder.string() + ": missing; decompose the case first (decomposeCase, " +
+                                 std::to_string(ranks) + " subdomains)");
+            }
+            processor.emplace(folder);
+            if (root) processor->removeStaleTemporaries();
+            start = chooseStart(processor->times(), flow.control, processor->root());
+        });
+        // Every processor folder starts from the same time.
+        {
+            auto const names = parallel.allGather(start.name);
+            parallel.agreeOn([&] {
+                for (int k = 0; k < ranks; ++k) {
+                    if (names[static_cast<std::size_t>(k)] != names[0]) {
+                        throw InputError(processorDir(run, k).string() + ": starts from time " + names[static_cast<std::size_t>(k)] +
+                                         ", processor0 from " + names[0] +
+                                         (flow.control.startFrom == "startTime" ? "" : " (its latest)") +
+                                         ": the processor folders are of different runs or decompositions; decompose the case again "
+                                         "(decomposeCase -force)");
+                    }
+                }
+            });
+        }
+        out << "Starting from time folder " << start.name << " of processor0 ... processor" << ranks - 1 << "\n";
+        parallel.agreeOn([&] { local = readScene(start, flow.box, out, false); });
+
+        // The whole scene on every rank, for the serial run's checks and settings.
+        solver::Scene whole;
+        {
+            auto const parts = parallel.allGather(packScene(local));
+            for (auto const& part : parts) appendScene(part, whole);
+            whole.box = local.box;
+            whole.hasForces = local.hasForces;
+            whole.step = local.step;
+            whole.originTime = local.originTime;
+            whole.originStep = local.originStep;
+        }
+        FlowStart begin;
+        Decomposition cut;
+        double ghostWidth = 0.0;
+        std::string const label = "processor*/" + start.name;
+        parallel.agreeOn([&] {
+            auto& p = whole.particles;
+            if (p.empty()) throw InputError(label + "/particles.vtp: hold no grains");
+            if (p.mobileCount() == 0) throw InputError(label + "/particles.vtp: every grain is fixed; nothing can flow");
+            std::unordered_map<GrainId, int> seen;
+            for (Index i = 0; i < p.size(); ++i) {
+                if (!seen.emplace(p.id[static_cast<std::size_t>(i)], 0).second) {
+                    throw InputError(label + "/particles.vtp: grain " + std::to_string(p.id[static_cast<std::size_t>(i)]) +
+                                     " is in two processor folders; decompose the case again (decomposeCase -force)");
+                }
+            }
+            checkHistory(whole, label + "/contacts.vtp");
+            // perturbVelocities draws along the grains' order: in id order here, the same on any cut.
+            if (options.perturb > 0) {
+                std::vector<Index> order(static_cast<std::size_t>(p.size()));
+                std::iota(order.begin(), order.end(), Index{0});
+                std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+                    return p.id[static_cast<std::size_t>(a)] < p.id[static_cast<std::size_t>(b)];
+                });
+                p.reorder(order);
+            }
+            begin = prepareStart(run, *processor, flow, whole, start, out, options);
+            ghostWidth = begin.capillary.interactionRange(p.radius.maxCoeff()) + begin.rc.skin;
+            std::ostringstream quiet;
+            cut = readDecomposition(run, flow.box, p, ghostWidth, quiet);
+            // An open direction's cut is where decomposeCase put it (the grains' extent then).
+            caseio::Dictionary const place = caseio::CaseDirectory(processorDir(run, 0)).constantDict("decomposition");
+            Eigen::Vector3d const lower = place.vector("lower"), upper = place.vector("upper");
+            for (int a = 0; a < 2; ++a) {
+                if (!((a == 0 ? flow.box.periodX : flow.box.periodY) > 0.0)) {
+                    cut.lower[static_cast<std::size_t>(a)] = lower[a];
+                    cut.width[static_cast<std::size_t>(a)] = upper[a] - lower[a];
+                }
+            }
+            // Each rank's grains where the cut puts them (within the half skin they may have moved
+            // since the list build before they were written).
+            for (Index i = 0; i < local.particles.size(); ++i) {
+                Eigen::Vector3d const x = flow.box.wrap(local.particles.position.col(i));
+                if (cut.of(x) == rank) continue;
+                auto const near = cut.within(x, flow.box, 0.5 * begin.rc.skin);
+                if (std::find(near.begin(), near.end(), rank) != near.end()) continue;
+                std::ostringstream s;
+                s << processorDir(run, rank).string() << "/" << start.name << "/particles.vtp: grain "
+                  << local.particles.id[static_cast<std::size_t>(i)] << " at (" << x.transpose() << ") lies outside subdomain "
+                  << rank << " of system/decomposeParDict (in subdomain " << cut.of(x)
+                  << "): the processor folders were cut otherwise; decompose the case again (decomposeCase -force)";
+                throw InputError(s.str());
+            }
+            out << "Decomposed into " << ranks << " subdomains (" << cut.n[0] << " x " << cut.n[1]
+                << "), ghosts within " << ghostWidth << " m of each\n";
+            if (root) {
+                fs::path const energyFile = run.root() / "postProcessing" / "energy" / "energy.dat";
+                for (fs::path const& output : {energyFile, run.root() / "particles.pvd", run.root() / "contacts.pvd"}) {
+                    caseio::requireWritablePlace(run.root(), output);
+                }
+                caseio::requireWritablePlace(run.root(), run.root() / "parallel" / "0");
+            }
+        });
+        // This rank's grains, with the start's masses and clock (and velocities where perturbed).
+        {
+            auto& p = local.particles;
+            p.setDensity(flow.granular.density);
+            if (options.perturb > 0) {
+                for (Index i = 0; i < p.size(); ++i) {
+                    p.velocity.col(i) = whole.particles.velocity.col(whole.particles.indexOf(p.id[static_cast<std::size_t>(i)]));
+                }
+            }
+            local.gravity = whole.gravity;
+            local.step = whole.step;
+            local.originTime = whole.originTime;
+            local.originStep = whole.originStep;
+            whole = solver::Scene{};
+        }
+        double const t0 = begin.t0, dt = flow.control.deltaT;
+
+        std::optional<EnergyFile> energy;
+        parallel.agreeOn([&] {
+            if (root) {
+                energy.emplace(run.root() / "postProcessing" / "energy" / "energy.dat", t0);
+                updateCollections(run);
+            }
+        });
+        std::unique_ptr<solver::Domain> domain;
+        TimeFolderWriter writer(*processor, flow.control);
+        solver::Observers observers;
+        ParticleArrays ownGrains;
+        Eigen::Matrix3Xd ownForce;
+        ContactArrays ownPairs;
+        observers.write = [&](solver::Frame const& f) {
+            try {
+                writer(ownPart(f, ownGrains, ownForce, ownPairs));
+            } catch (std::exception const& e) {
+                err << "wetFlowSolver: error: " << processor->root().string() << ": " << e.what()
+                    << " (rank " << rank << "; every rank stops)\n" << std::flush;
+                parallel.abort(caseio::exitInputError);
+            }
+            parallel.barrier();  // every piece in place
+            if (!root) return;
+            try {
+                std::string const name = writer.lastWritten();
+                fs::path const folder = run.root() / "parallel" / name;
+                fs::create_directories(folder);
+                for (std::string const file : {"particles", "contacts"}) {
+                    std::vector<std::string> pieces;
+                    for (int k = 0; k < ranks; ++k) {
+                        pieces.push_back("../../processor" + std::to_string(k) + "/" + name + "/" + file + ".vtp");
+                    }
+                    vtkio::writePieces(folder / (file + ".pvtp"), processorDir(run, 0) / name / (file + ".vtp"), pieces);
+                }
+                updateCollections(run);
+            } catch (std::exception const& e) {
+                err << "wetFlowSolver: error: " << e.what() << " (every rank stops)\n" << std::flush;
+                parallel.abort(caseio::exitInputError);
+            }
+            log << "Wrote time folder " << writer.lastWritten() << " of processor0 ... processor" << ranks - 1 << "\n"
+                << std::flush;
+        };
+        observers.energy = [&](solver::EnergySample const& e) {
+            if (energy) energy->append(e);
+        };
+        observers.progress = root ? progressLine(log) : [](solver::Progress const&) {};
+        bool sampleAtStart = false;
+        {
+            auto const flags = parallel.allGather(energy && energy->empty() ? "1" : "0");
+            sampleAtStart = flags[0] == "1";
+        }
+        try {
+            // Ghosts within the interaction range plus the skin; neighbours within two more skins,
+            // as far as a grain and its pair partner move apart between two builds.
+            domain = parallel.domain(cut, flow.box, ghostWidth, ghostWidth + 2.0 * begin.rc.skin);
+            withContactLaw(flow.granular, begin.capillary, [&](auto const& law) {
+                using Law = std::decay_t<decltype(law)>;
+                solver::TimeLoop<Law> loop(law, begin.rc, local, *domain);
+                loop.setThreads(flow.control.threads);
+                loop.sortGrainsInSpace(flow.control.sortGrains);
+                loop.run(observers, sampleAtStart);
+                if (root) {
+                    out << "Rank 0: ";
+                    logPhaseTimes(loop.phaseTimes(), loop.neighbours().buildCount(), out);
+                }
+            });
+        } catch (solver::NumericalFailure const& failure) {
+            if (*failure.what() != '\0') {
+                err << "wetFlowSolver: " << failure.what() << ". The last good time folder is "
+                    << (writer.lastWritten().empty() ? start.name : writer.lastWritten())
+                    << " (processor*/); no partial time folder was left.\n";
+            }
+            return caseio::exitNumericalFailure;
+        } catch (std::exception const& e) {
+            err << "wetFlowSolver: error (rank " << rank << "): " << e.what() << " (every rank stops)\n" << std::flush;
+            parallel.abort(caseio::exitFatalError);
+        }
+        out << "End: reached t = " << local.timeAt(local.step, dt) << " s (endTime " << flow.control.endTime << " s, step "
+            << local.step << "); last time folder " << writer.lastWritten() << " of processor0 ... processor" << ranks - 1
+            << "\n";
+        return 0;
+    } catch (PeerFailure const&) {
+        return caseio::exitInputError;
+    }
+}
+
+}  // namespace
+
+int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, FlowRunOptions const& options) {
+    if (options.parallel != nullptr) return runFlowSolverParallel(run, log, err, options, *options.parallel);
+    run.removeStaleTemporaries();
+    FlowCase const flow = readFlowCase(run, log);
+    ControlSettings const& control = flow.control;
+    caseio::TimeFolder const start = chooseStart(run.times(), control, run.root());
+    log << "Starting from time folder " << start.name << "\n";
+    solver::Scene scene = readScene(start, flow.box, log);
+    FlowStart const begin = prepareStart(run, run, flow, scene, start, log, options);
+    double const t0 = begin.t0, dt = control.deltaT;
+    solver::RunControl const& rc = begin.rc;
+
     // Every output in a place it can go, before the first is written.
     fs::path const energyFile = run.root() / "postProcessing" / "energy" / "energy.dat";
     for (fs::path const& output : {energyFile, run.root() / "particles.pvd", run.root() / "contacts.pvd"}) {
@@ -375,35 +779,16 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
         log << "Wrote time folder " << writer.lastWritten() << "\n" << std::flush;
     };
     observers.energy = [&](solver::EnergySample const& e) { energy.append(e); };
-    observers.progress = [&](solver::Progress const& pr) {
-        char line[512];
-        std::snprintf(line, sizeof line,
-                      "t = %.6g s  step %lld/%lld  KE* %.4g  contacts %zu  bridges %zu  h_max/d_min %.3g  wall %s  %.3g"
-                      " particle-steps/s  left %s\n",
-                      pr.time, static_cast<long long>(pr.step), static_cast<long long>(pr.endStep), pr.normalizedKE,
-                      pr.contacts, pr.bridges, pr.overlapOverMinDiameter, duration(pr.wallSeconds).c_str(),
-                      pr.particleStepsPerSecond, duration(pr.secondsLeft).c_str());
-        log << line << std::flush;
-    };
+    observers.progress = progressLine(log);
 
     try {
-        withContactLaw(granular, capillary, [&](auto const& law) {
+        withContactLaw(flow.granular, begin.capillary, [&](auto const& law) {
             using Law = std::decay_t<decltype(law)>;
             solver::TimeLoop<Law> loop(law, rc, scene);
             loop.setThreads(control.threads);
             loop.sortGrainsInSpace(control.sortGrains);
             loop.run(observers, energy.empty());
-            auto const& phases = loop.phaseTimes();
-            double total = 0.0;
-            for (double s : phases.seconds) total += s;
-            log << "Phase times:";
-            for (std::size_t k = 0; k < phases.seconds.size(); ++k) {
-                char cell[96];
-                std::snprintf(cell, sizeof cell, " %s %.3g s (%.0f%%)", solver::PhaseTimes::names[k], phases.seconds[k],
-                              total > 0 ? 100.0 * phases.seconds[k] / total : 0.0);
-                log << cell;
-            }
-            log << "; neighbour list built " << loop.neighbours().buildCount() << " times\n";
+            logPhaseTimes(loop.phaseTimes(), loop.neighbours().buildCount(), log);
         });
     } catch (solver::NumericalFailure const& failure) {
         err << "wetFlowSolver: " << failure.what() << ". The last good time folder is "

@@ -10,13 +10,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 namespace dem::app {
 
 namespace fs = std::filesystem;
 
-solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::ostream& log) {
+solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::ostream& log, bool whole) {
     fs::path const particlesFile = folder.path / "particles.vtp";
     if (!fs::exists(particlesFile)) {
         throw caseio::InputError(folder.name + "/particles.vtp: missing (every time folder a run starts from needs one)");
@@ -35,13 +36,15 @@ solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::o
         scene.originStep = scene.step;
     }
     auto& p = scene.particles;
-    if (p.empty()) throw caseio::InputError(folder.name + "/particles.vtp: holds no grains");
-    if (p.mobileCount() == 0) throw caseio::InputError(folder.name + "/particles.vtp: every grain is fixed; nothing can flow");
+    if (whole && p.empty()) throw caseio::InputError(folder.name + "/particles.vtp: holds no grains");
+    if (whole && p.mobileCount() == 0) {
+        throw caseio::InputError(folder.name + "/particles.vtp: every grain is fixed; nothing can flow");
+    }
 
     // Finite but absurd (the file format holds any double; a run cannot): a coordinate so far out
     // that its last digit is coarser than the grains' overlaps, radii spanning more decades than
     // any sample does (the cell list's cells follow the largest grain).
-    {
+    if (!p.empty()) {
         constexpr double farthest = 1e6, widestSpan = 1e6;
         Eigen::Index largest = 0, smallest = 0;
         p.radius.maxCoeff(&largest);
@@ -84,7 +87,18 @@ solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::o
     fs::path const contactsFile = folder.path / "contacts.vtp";
     if (fs::exists(contactsFile)) {
         scene.history = vtkio::readContacts(contactsFile);
-        requirePairsOfGrains(scene.history, p, folder.name + "/contacts.vtp");
+        if (whole) checkHistory(scene, folder.name + "/contacts.vtp");
+    } else if (scene.hasForces) {
+        log << "Warning: " << folder.name << "/contacts.vtp is missing: the run starts without contact history"
+            << " (tangential springs and liquid bridges start from zero)\n";
+    }
+    return scene;
+}
+
+void checkHistory(solver::Scene const& scene, std::string const& label) {
+    auto const& p = scene.particles;
+    requirePairsOfGrains(scene.history, p, label);
+    {
         for (Index k = 0; k < scene.history.size(); ++k) {
             auto const& ids = scene.history.ids[static_cast<std::size_t>(k)];
             // A spring is the tangential displacement stored while a contact sticks: the Coulomb
@@ -94,17 +108,13 @@ solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::o
             double const spring = scene.history.tangentialSpring.col(k).stableNorm();
             if (!(spring <= span)) {
                 std::ostringstream s;
-                s << folder.name << "/contacts.vtp: tangentialSpring of the contact between grains " << ids[0] << " and "
+                s << label << ": tangentialSpring of the contact between grains " << ids[0] << " and "
                   << ids[1] << " is " << spring << " m long, more than the two diameters (" << span
                   << " m): no contact sticks that far; check the file";
                 throw caseio::InputError(s.str());
             }
         }
-    } else if (scene.hasForces) {
-        log << "Warning: " << folder.name << "/contacts.vtp is missing: the run starts without contact history"
-            << " (tangential springs and liquid bridges start from zero)\n";
     }
-    return scene;
 }
 
 void requirePairsOfGrains(ContactArrays const& history, ParticleArrays const& grains, std::string const& label) {
@@ -116,6 +126,20 @@ void requirePairsOfGrains(ContactArrays const& history, ParticleArrays const& gr
             }
         }
     }
+}
+
+void copyGrain(ParticleArrays const& from, Index i, ParticleArrays& to, Index j) {
+    to.position.col(j) = from.position.col(i);
+    to.velocity.col(j) = from.velocity.col(i);
+    to.angularVelocity.col(j) = from.angularVelocity.col(i);
+    to.force.col(j) = from.force.col(i);
+    to.torque.col(j) = from.torque.col(i);
+    to.radius[j] = from.radius[i];
+    to.mass[j] = from.mass[i];
+    to.invMass[j] = from.invMass[i];
+    to.invInertia[j] = from.invInertia[i];
+    to.id[static_cast<std::size_t>(j)] = from.id[static_cast<std::size_t>(i)];
+    to.fixed[static_cast<std::size_t>(j)] = from.fixed[static_cast<std::size_t>(i)];
 }
 
 TimeFolderWriter::TimeFolderWriter(caseio::CaseDirectory const& run, ControlSettings const& control)
@@ -153,7 +177,8 @@ void TimeFolderWriter::operator()(solver::Frame const& frame) {
     grains.force = frame.contactForce;
     vtkio::writeParticles(folder.staging() / "particles.vtp", grains, info, format);
     if (control_.writeContacts) {
-        vtkio::writeContacts(folder.staging() / "contacts.vtp", frame.contacts, frame.particles, frame.box, info, format);
+        vtkio::writeContacts(folder.staging() / "contacts.vtp", frame.contacts,
+                             frame.pairEnds != nullptr ? *frame.pairEnds : frame.particles, frame.box, info, format);
     }
     folder.commit();
     lastWritten_ = name;
@@ -162,7 +187,18 @@ void TimeFolderWriter::operator()(solver::Frame const& frame) {
 
 void updateCollections(caseio::CaseDirectory const& run) {
     std::vector<std::pair<double, std::string>> listing;
-    for (auto const& f : run.times()) listing.emplace_back(f.value, f.name);
+    std::set<double> serial;
+    for (auto const& f : run.times()) {
+        listing.emplace_back(f.value, f.name);
+        serial.insert(f.value);
+    }
+    // A parallel run's frames (parallel/<time>/*.pvtp) where no serial time folder has the time.
+    std::error_code error;
+    if (fs::path const parallel = run.root() / "parallel"; fs::is_directory(parallel, error)) {
+        for (auto const& f : caseio::CaseDirectory(parallel).times()) {
+            if (serial.count(f.value) == 0) listing.emplace_back(f.value, "parallel/" + f.name);
+        }
+    }
     vtkio::updateCollections(run.root(), listing);
 }
 

@@ -38,6 +38,15 @@ void VerletList::seedHistory(ContactArrays const& contacts, bool bridges) {
     }
 }
 
+void VerletList::replaceHistory(std::vector<PairHistory> const& history) {
+    offsets_.clear();
+    neighbours_.clear();
+    states_.clear();
+    builtIds_.clear();
+    seeded_.clear();
+    for (auto const& h : history) seeded_[h.key] = h.state;  // seen from the lower id, as the map keeps them
+}
+
 void VerletList::build(ParticleArrays const& p, Box const& box) { buildFrom(p, box, nullptr); }
 
 void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<Index> const* order) {

@@ -57,6 +57,8 @@ void updateCollections(std::filesystem::path const& caseRoot,
             std::error_code error;
             if (std::filesystem::is_regular_file(caseRoot / folder / vtp, error)) {
                 entries.emplace_back(time, folder + "/" + vtp);
+            } else if (std::filesystem::is_regular_file(caseRoot / folder / (name + ".pvtp"), error)) {
+                entries.emplace_back(time, folder + "/" + name + ".pvtp");  // a parallel run's pieces
             }
         }
         std::filesystem::path const pvd = caseRoot / (name + ".pvd");

@@ -15,11 +15,21 @@ namespace dem::app {
 
 /// Read <folder>/particles.vtp and, where present, <folder>/contacts.vtp (the restart history).
 /// Checks that every pair names two grains of the particles file. Masses are not set.
-solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::ostream& log);
+/// With `whole` false (one subdomain's folder of a decomposed case), the checks that need the
+/// whole scene (grains at all, mobile ones, pairs of known grains: checkHistory) are left to the
+/// caller, who makes them on the subdomains' scenes put together.
+solver::Scene readScene(caseio::TimeFolder const& folder, Box const& box, std::ostream& log, bool whole = true);
+
+/// InputError "<label>: ..." unless every pair of the scene's history joins two of its grains
+/// with a spring shorter than their two diameters.
+void checkHistory(solver::Scene const& scene, std::string const& label);
 
 /// InputError "<label>: pair k names grain g, which is not in particles.vtp" unless every pair of
 /// `history` joins two grains of `grains`.
 void requirePairsOfGrains(ContactArrays const& history, ParticleArrays const& grains, std::string const& label);
+
+/// Grain i of `from` into place j of `to`: every field, its mass and inverses included.
+void copyGrain(ParticleArrays const& from, Index i, ParticleArrays& to, Index j);
 
 /// Writes each frame as a time folder of the case.
 class TimeFolderWriter {
@@ -42,7 +52,8 @@ private:
     std::string lastWritten_;
 };
 
-/// Rewrite particles.pvd and contacts.pvd from the case's time folders.
+/// Rewrite particles.pvd and contacts.pvd from the case's time folders, and a parallel run's
+/// frames (parallel/<time>/particles.pvtp, contacts.pvtp) at the times that have no time folder.
 void updateCollections(caseio::CaseDirectory const& run);
 
 }  // namespace dem::app

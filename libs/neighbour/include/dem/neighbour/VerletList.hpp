@@ -52,6 +52,13 @@ struct PairKeyHash {
     }
 };
 
+/// A pair's history by the pair's grain ids, its spring seen from the lower id: what a parallel
+/// run hands from one subdomain to another with the grains (solver::Domain).
+struct PairHistory {
+    PairKey key;
+    contact::PairState state;
+};
+
 /// What one force evaluation saw, for the progress line and the failure checks.
 struct PairLoopStatistics {
     double largestOverlap = 0.0;      ///< max h over the pairs in contact [m]
@@ -133,6 +140,24 @@ public:
     /// Without `bridges` (a dry law) the bridges are dropped: those of a wet history (a sample
     /// settled wet) would otherwise stay flagged on pairs that never leave contact.
     void seedHistory(ContactArrays const& contacts, bool bridges = true);
+
+    /// The next build takes its pair states from `history` alone, not from this list (a parallel
+    /// run: the states of the pairs' owners, gathered from the subdomains).
+    void replaceHistory(std::vector<PairHistory> const& history);
+    /// The active pairs' states by grain ids, those for which keep(i, j) holds (i the row grain).
+    template <class Keep>
+    std::vector<PairHistory> activeHistory(ParticleArrays const& p, Keep&& keep) const {
+        std::vector<PairHistory> out;
+        forEachPair([&](Index i, Index j, std::size_t k) {
+            auto const& s = states_[k];
+            if (!s.active() || !keep(i, j)) return;
+            GrainId const idI = p.id[static_cast<std::size_t>(i)], idJ = p.id[static_cast<std::size_t>(j)];
+            contact::PairState t = s;
+            if (idI > idJ) t.tangentialSpring = -t.tangentialSpring;
+            out.push_back({PairKey(idI, idJ), t});
+        });
+        return out;
+    }
 
     /// Row i: partners neighbours()[offsets()[i] .. offsets()[i+1]), states() alongside.
     std::vector<std::int32_t> const& offsets() const { return offsets_; }

@@ -12,6 +12,7 @@
 #include "dem/core/SampleMeans.hpp"
 #include "dem/neighbour/PairLoop.hpp"
 #include "dem/neighbour/VerletList.hpp"
+#include "dem/solver/Domain.hpp"
 #include "dem/solver/RunControl.hpp"
 #include "dem/solver/Scene.hpp"
 
@@ -45,6 +46,9 @@ struct Frame {
     Index step;
     double originTime;
     Index originStep;
+    /// Where the pairs' grains are looked up, where not all are in `particles` (a subdomain's own
+    /// grains, its pairs reaching ghosts); null: `particles`.
+    ParticleArrays const* pairEnds = nullptr;
 };
 
 struct EnergySample {
@@ -98,15 +102,34 @@ public:
     enum Phase { integratePhase, neighbourPhase, forcesPhase, observePhase, checksPhase };
 
     TimeLoop(Law const& law, RunControl const& control, Scene& scene, Walls walls = {})
-        : law_(law), control_(control), scene_(scene), list_(law.reach(), control.skin), walls_(std::move(walls)) {
+        : TimeLoop(law, control, scene, nullptr, std::move(walls)) {}
+
+    /// One subdomain of a parallel run: `scene` holds the subdomain's own grains and the history
+    /// of the pairs it owns; the ghosts come from `domain`, which outlives the loop.
+    TimeLoop(Law const& law, RunControl const& control, Scene& scene, Domain& domain, Walls walls = {})
+        : TimeLoop(law, control, scene, domain.exchanges() || domain.rank() == 0 ? &domain : &domain, std::move(walls)) {}
+
+private:
+    TimeLoop(Law const& law, RunControl const& control, Scene& scene, Domain* domain, Walls walls)
+        : law_(law), control_(control), scene_(scene), list_(law.reach(), control.skin), walls_(std::move(walls)),
+          domain_(domain != nullptr && domain->exchanges() ? domain : nullptr), collective_(domain) {
         integrator_.dampingVelocity = control.dampingVelocity;
         auto& p = scene_.particles;
-        if (p.size() == 0) throw std::invalid_argument("TimeLoop: no grains");
+        if (p.size() == 0 && collective_ == nullptr) throw std::invalid_argument("TimeLoop: no grains");
         if (!(control.deltaT > 0.0)) throw std::invalid_argument("TimeLoop: deltaT must be > 0");
         if (!(control.skin > 0.0)) throw std::invalid_argument("TimeLoop: skin must be > 0");
         computeScales();
-        list_.seedHistory(scene_.history, Law::hasCohesion);
+        if (domain_ != nullptr) {
+            // The ghosts and the history of the pairs they form, as the files left them (no grain
+            // changes owner before the first step's rebuild, where an uninterrupted run has its own).
+            std::vector<neighbour::PairHistory> history = historyOf(scene_.history);
+            domain_->redistribute(p, dampingVelocity_, dampingAngularVelocity_, history, false);
+            list_.replaceHistory(history);
+        } else {
+            list_.seedHistory(scene_.history, Law::hasCohesion);
+        }
         list_.build(p, scene_.box);
+        if (domain_ != nullptr) domain_->indexGhosts(p);
         if (!scene_.hasForces) {
             // A fresh start: F_0 from the initial state, the dashpots seeing the initial velocities;
             // the pair history is left as it was (this evaluation is not a step).
@@ -124,6 +147,8 @@ public:
         scene_.hasForces = true;
         rebuildNext_ = true;  // the first step rebuilds, exactly as after a write
     }
+
+public:
 
     Index step() const { return scene_.step; }
     double time() const { return scene_.timeAt(scene_.step, control_.deltaT); }
@@ -202,11 +227,11 @@ private:
         timed(checksPhase, [&] {
             // A failing overlap check throws with the grains partly in the next step (trailing):
             // nothing is written after a NumericalFailure.
-            checkOverlap();
-            if (checkDue) {
-                checkState();
-                checkEnergy();
-            }
+            checked([&] {
+                checkOverlap();
+                if (checkDue) checkState();
+            });
+            if (checkDue) checkEnergy();
         });
     }
 
@@ -265,8 +290,9 @@ public:
             advanceOne(writeNow ? &record : nullptr, writeNow || energyNow || progressNow || next == control_.endStep);
             if (writeNow) {
                 timed(observePhase, [&] {
-                    checkState();   // never write a broken state,
+                    checked([&] { checkState(); });  // never write a broken state,
                     checkEnergy();  // nor one that a runaway reached between two scheduled checks
+                    if (domain_ != nullptr) domain_->addFixedGhostForces(scene_.particles, contactForce_, scene_.particles.torque);
                     ContactArrays const contacts = neighbour::activePairs(list_, scene_.particles, &record);
                     observers.write(Frame{scene_.particles, contactForce_, contacts, scene_.box, time(), scene_.step,
                                           scene_.originTime, scene_.originStep});
@@ -284,8 +310,9 @@ public:
             }
             if (progressNow || (observers.progress && scene_.step == control_.endStep)) {
                 auto const now = std::chrono::steady_clock::now();
-                if (std::chrono::duration<double>(now - lastProgress).count() >= control_.progressSeconds ||
-                    scene_.step == control_.endStep) {
+                bool due = std::chrono::duration<double>(now - lastProgress).count() >= control_.progressSeconds;
+                if (collective_ != nullptr) due = collective_->fromRoot(due);  // rank 0's clock decides for all
+                if (due || scene_.step == control_.endStep) {
                     lastProgress = now;
                     double const wall = std::chrono::duration<double>(now - start).count();
                     double const done = static_cast<double>(scene_.step - firstStep);
@@ -300,6 +327,7 @@ public:
         }
     }
 
+    /// Over every subdomain in a parallel run (a collective call there).
     EnergySample energySample() const {
         auto const& p = scene_.particles;
         double translational = 0.0, rotational = 0.0;
@@ -309,9 +337,31 @@ public:
             double const inertia = 0.4 * p.mass[i] * p.radius[i] * p.radius[i];
             rotational += 0.5 * inertia * p.angularVelocity.col(i).squaredNorm();
         }
+        auto contacts = static_cast<double>(list_.contactCount()), bridges = static_cast<double>(list_.bridgeCount());
+        if (domain_ != nullptr) {
+            contacts = bridges = 0.0;
+            list_.forEachPair([&](Index i, Index j, std::size_t k) {
+                auto const& s = list_.states()[k];
+                if (!ownsPair(p.fixed[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(i)],
+                              p.fixed[static_cast<std::size_t>(j)], p.id[static_cast<std::size_t>(j)])) {
+                    return;
+                }
+                contacts += s.contact != 0 ? 1.0 : 0.0;
+                bridges += s.bridge != 0 ? 1.0 : 0.0;
+            });
+        }
+        if (collective_ != nullptr) {
+            double sums[4] = {translational, rotational, contacts, bridges};
+            collective_->sum(sums, 4);
+            translational = sums[0];
+            rotational = sums[1];
+            contacts = sums[2];
+            bridges = sums[3];
+        }
         double const scale = 0.5 * meanMass_ * gravityScale_ * meanDiameter_;
         double const perGrain = mobile_ > 0 ? translational / static_cast<double>(mobile_) : 0.0;
-        return {time(), scene_.step, translational, rotational, perGrain / scale, list_.contactCount(), list_.bridgeCount()};
+        return {time(), scene_.step, translational, rotational, perGrain / scale, static_cast<std::size_t>(contacts),
+                static_cast<std::size_t>(bridges)};
     }
 
 private:
@@ -359,7 +409,27 @@ private:
         for (auto const& d : blockDisplacement_) largest = std::max(largest, d.squared);
         bool const lost = std::any_of(blockDisplacement_.begin(), blockDisplacement_.end(),
                                       [](auto const& d) { return !std::isfinite(d.squared); });
-        if (rebuildNext_ || lost || list_.needsRebuildAfter(largest, p.size())) {
+        bool rebuild = rebuildNext_ || lost || list_.needsRebuildAfter(largest, p.size());
+        if (domain_ != nullptr) {
+            // One decision for every subdomain (the largest displacement over all), and a grain
+            // lost on any of them stops them all.
+            std::string failure;
+            if (lost || !p.position.allFinite()) failure = failureOf([&] { checkState(); });
+            rebuild = domain_->agree(failure, rebuild);
+            auto& v = mutableDashpotVelocity();
+            auto& w = mutableDashpotAngularVelocity();
+            if (!rebuild) {
+                domain_->updateGhosts(p.position, v, w);
+                return;
+            }
+            std::vector<neighbour::PairHistory> history = list_.activeHistory(p, [&](Index i, Index j) {
+                return ownsPair(p.fixed[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(i)],
+                                p.fixed[static_cast<std::size_t>(j)], p.id[static_cast<std::size_t>(j)]);
+            });
+            domain_->redistribute(p, dampingVelocity_, dampingAngularVelocity_, history, true);
+            list_.replaceHistory(history);
+        }
+        if (rebuild) {
             // A grain thrown out of the finite range (an unstable step) stops the run here, with
             // its id, before the cell list is asked to place it.
             if (lost || !p.position.allFinite()) checkState();
@@ -376,7 +446,52 @@ private:
                 }
             }
             rebuildNext_ = false;
+            if (domain_ != nullptr) domain_->indexGhosts(p);
         }
+    }
+
+    Eigen::Matrix3Xd& mutableDashpotVelocity() {
+        return integrator_.dampingVelocity == integrate::DampingVelocity::predicted ? dampingVelocity_ : scene_.particles.velocity;
+    }
+    Eigen::Matrix3Xd& mutableDashpotAngularVelocity() {
+        return integrator_.dampingVelocity == integrate::DampingVelocity::predicted ? dampingAngularVelocity_
+                                                                                      : scene_.particles.angularVelocity;
+    }
+
+    /// The message of the NumericalFailure that f throws (empty: none).
+    template <class F>
+    static std::string failureOf(F&& f) {
+        try {
+            f();
+        } catch (NumericalFailure const& failure) {
+            return failure.what();
+        }
+        return {};
+    }
+
+    /// Runs the local checks f: in a parallel run every subdomain learns of a failure on any.
+    template <class F>
+    void checked(F&& f) {
+        if (collective_ == nullptr) {
+            f();
+            return;
+        }
+        collective_->agree(failureOf(f), false);
+    }
+
+    /// A restart's springs and bridges (contacts.vtp, each spring seen from ids[0]) by grain ids.
+    static std::vector<neighbour::PairHistory> historyOf(ContactArrays const& contacts) {
+        std::vector<neighbour::PairHistory> out;
+        for (Index k = 0; k < contacts.size(); ++k) {
+            auto const& ids = contacts.ids[static_cast<std::size_t>(k)];
+            contact::PairState s;
+            s.tangentialSpring = contacts.tangentialSpring.col(k);
+            s.bridge = Law::hasCohesion ? contacts.bridge[static_cast<std::size_t>(k)] : 0;
+            s.contact = s.tangentialSpring.squaredNorm() > 0.0 ? 1 : 0;
+            if (ids[0] > ids[1]) s.tangentialSpring = -s.tangentialSpring;
+            out.push_back({neighbour::PairKey(ids[0], ids[1]), s});
+        }
+        return out;
     }
 
     void permute(Eigen::Matrix3Xd& m) {
@@ -506,6 +621,12 @@ private:
             kinetic += 0.5 * p.mass[i] * p.velocity.col(i).squaredNorm() + 0.5 * inertia * p.angularVelocity.col(i).squaredNorm();
             power += p.mass[i] * scene_.gravity.acceleration.dot(p.velocity.col(i));
         }
+        if (collective_ != nullptr) {
+            double sums[2] = {kinetic, power};
+            collective_->sum(sums, 2);
+            kinetic = sums[0];
+            power = sums[1];
+        }
         if (energyChecks_ > 0) {
             gravityWork_ += 0.5 * (power + lastPower_) * static_cast<double>(scene_.step - lastEnergyStep_) * control_.deltaT;
         }
@@ -528,11 +649,18 @@ private:
 
     void computeScales() {
         auto const& p = scene_.particles;
-        minRadius_ = p.radius.minCoeff();
+        if (collective_ != nullptr) {
+            minRadius_ = collective_->minimum(p.size() > 0 ? p.radius.minCoeff() : HUGE_VAL);
+            double count = static_cast<double>(p.mobileCount());
+            collective_->sum(&count, 1);
+            mobile_ = static_cast<Index>(count);
+        } else {
+            minRadius_ = p.radius.minCoeff();
+            mobile_ = p.mobileCount();
+        }
         minDiameter_ = 2.0 * minRadius_;
-        mobile_ = p.mobileCount();
         // The means do not depend on the order of the grains (sampleMeans sums by id).
-        SampleMeans const means = mobile_ > 0 ? sampleMeans(p) : SampleMeans{};
+        SampleMeans const means = mobile_ == 0 ? SampleMeans{} : collective_ != nullptr ? collective_->sampleMeans(p) : sampleMeans(p);
         meanMass_ = means.meanMass;
         meanDiameter_ = means.meanDiameter;
         double const g = scene_.gravity.acceleration.norm();
@@ -544,6 +672,8 @@ private:
     Scene& scene_;
     neighbour::VerletList list_;
     Walls walls_;
+    Domain* domain_ = nullptr;      ///< the subdomains' exchange; null where there is one subdomain
+    Domain* collective_ = nullptr;  ///< sums and agreements over the subdomains (a parallel run, even on one)
     Eigen::Matrix3Xd contactForce_;
     integrate::VelocityVerlet integrator_;
     Eigen::Matrix3Xd dampingVelocity_;

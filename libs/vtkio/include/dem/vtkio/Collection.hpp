@@ -20,8 +20,19 @@ void writeCollection(std::filesystem::path const& pvdFile,
 
 /// Rewrite caseRoot/particles.pvd and caseRoot/contacts.pvd from a time listing (time value,
 /// folder name relative to caseRoot): each lists, sorted by time, the folders that hold its
-/// .vtp. A collection that would list nothing is not written, and a stale one is removed.
+/// .vtp (or, where there is none, its .pvtp: a parallel run's pieces). A collection that would list nothing is not written, and a stale one is removed.
 void updateCollections(std::filesystem::path const& caseRoot,
                        std::vector<std::pair<double, std::string>> const& timeFolders);
+
+}  // namespace dem::vtkio
+
+namespace dem::vtkio {
+
+/// A parallel run's frame as one data set for ParaView: `pvtpFile` (a .pvtp, VTK's PPolyData)
+/// lists `pieces` (paths relative to the .pvtp's folder, such as
+/// "../../processor1/0.01/particles.vtp") and declares the point, cell and point-coordinate arrays
+/// of `firstPiece`, which every piece shares. Written atomically.
+void writePieces(std::filesystem::path const& pvtpFile, std::filesystem::path const& firstPiece,
+                 std::vector<std::string> const& pieces);
 
 }  // namespace dem::vtkio
