@@ -18,3 +18,10 @@ target_link_libraries(workPrecision PRIVATE dem::solver)
 # ghostCounts: the ghosts a decomposition of the chute would exchange (docs/studies/decomposition).
 add_executable(ghostCounts GhostCounts.cpp)
 target_link_libraries(ghostCounts PRIVATE dem::application dem::setup)
+
+# ghostExchange: one ghost exchange and one agreement on loopback MPI, by ghost count
+# (mpirun -np 2; docs/performance.md, the projection past two cores).
+if(TARGET MPI::MPI_CXX)
+  add_executable(ghostExchange GhostExchange.cpp)
+  target_link_libraries(ghostExchange PRIVATE MPI::MPI_CXX)
+endif()

@@ -391,7 +391,7 @@ FlowStart prepareStart(caseio::CaseDirectory const& run, caseio::CaseDirectory c
     return {capillary, rc, t0};
 }
 
-void logPhaseTimes(solver::PhaseTimes const& phases, long long builds, std::ostream& log) {
+void logPhaseTimes(solver::PhaseTimes const& phases, long long builds, std::size_t pairs, std::ostream& log) {
     double total = 0.0;
     for (double s : phases.seconds) total += s;
     log << "Phase times:";
@@ -401,7 +401,7 @@ void logPhaseTimes(solver::PhaseTimes const& phases, long long builds, std::ostr
                       total > 0 ? 100.0 * phases.seconds[k] / total : 0.0);
         log << cell;
     }
-    log << "; neighbour list built " << builds << " times\n";
+    log << "; neighbour list built " << builds << " times, " << pairs << " pairs listed at the last build";
 }
 
 std::function<void(solver::Progress const&)> progressLine(std::ostream& log) {
@@ -725,8 +725,11 @@ int runFlowSolverParallel(caseio::CaseDirectory const& run, std::ostream& log, s
                 loop.sortGrainsInSpace(flow.control.sortGrains);
                 loop.run(observers, sampleAtStart);
                 if (root) {
+                    Index ghosts = 0;
+                    for (auto const f : local.particles.fixed) ghosts += solver::isGhost(f) ? 1 : 0;
                     out << "Rank 0: ";
-                    logPhaseTimes(loop.phaseTimes(), loop.neighbours().buildCount(), out);
+                    logPhaseTimes(loop.phaseTimes(), loop.neighbours().buildCount(), loop.neighbours().pairCount(), out);
+                    out << " (" << local.particles.size() - ghosts << " own grains, " << ghosts << " ghosts)\n";
                 }
             });
         } catch (solver::NumericalFailure const& failure) {
@@ -788,7 +791,8 @@ int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostr
             loop.setThreads(control.threads);
             loop.sortGrainsInSpace(control.sortGrains);
             loop.run(observers, energy.empty());
-            logPhaseTimes(loop.phaseTimes(), loop.neighbours().buildCount(), log);
+            logPhaseTimes(loop.phaseTimes(), loop.neighbours().buildCount(), loop.neighbours().pairCount(), log);
+            log << "\n";
         });
     } catch (solver::NumericalFailure const& failure) {
         err << "wetFlowSolver: " << failure.what() << ". The last good time folder is "
