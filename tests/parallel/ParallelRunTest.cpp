@@ -13,6 +13,7 @@
 #include "dem/vtkio/ParticleFile.hpp"
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <regex>
 #include <set>
@@ -53,7 +54,7 @@ std::string run(std::string const& application, fs::path const& root, std::strin
 dem::test::CommandResult runParallel(int n, fs::path const& root, std::string const& options = "") {
     return runApplication("wetFlowSolver", "-parallel -case " + root.string() + " -quiet " + options,
                           "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 timeout 600 mpirun -np " +
-                              std::to_string(n) + " --oversubscribe");
+                              std::to_string(n) + " --oversubscribe --bind-to none");
 }
 
 void setControl(fs::path const& root, std::string const& key, std::string const& value) {
@@ -89,6 +90,7 @@ void expectSameFrames(fs::path const& a, fs::path const& b, double tolerance) {
         options += " --relative " + t.str();
     }
     auto const r = shell("/usr/bin/python3 " + compare.string() + " " + options);
+    std::cout << r.output;  // the largest differences, for the record
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("OK"), std::string::npos) << r.output;
 }
@@ -118,7 +120,7 @@ TEST_F(ParallelRun, OneRankGivesTheSerialRunsBits) {
               readText(parallel_.path() / "postProcessing" / "energy" / "energy.dat"));
 }
 
-TEST_F(ParallelRun, TwoThreeAndFourRanksGiveTheSerialContactNetworkAfter100Steps) {
+TEST_F(ParallelRun, TwoThreeAndFourRanksAndTwoOfTwoThreadsGiveTheSerialContactNetworkAfter100Steps) {
     setSteps(serial_.path(), 100, 100);
     run("wetFlowSolver", serial_.path(), "-quiet");
     std::string const end = latest(serial_.path());
@@ -133,6 +135,16 @@ TEST_F(ParallelRun, TwoThreeAndFourRanksGiveTheSerialContactNetworkAfter100Steps
         run("reconstructCase", c.path());
         expectSameFrames(serial_.path() / end, c.path() / end, 1e-9);
     }
+    // MPI + OpenMP: two ranks of two threads each.
+    TemporaryCase c{"parallel-hybrid"};
+    copyFlow(c.path());
+    setSteps(c.path(), 100, 100);
+    setControl(c.path(), "writeContacts", "yes;\nthreads 2");
+    decompose(c.path(), 2, 1);
+    auto const r = runParallel(2, c.path());
+    ASSERT_EQ(r.status, 0) << r.output;
+    run("reconstructCase", c.path());
+    expectSameFrames(serial_.path() / end, c.path() / end, 1e-9);
 }
 
 /// The flow without its base and gravity, every grain sent along x at 10 m/s (a Galilean copy
@@ -236,6 +248,7 @@ TEST_F(ParallelRun, GrainsCrossingTheSeamsKeepTheirHistoryAndTheSerialState) {
         }
     }
     EXPECT_GT(moved, 50u) << "too few grains crossed a seam to test migration";
+    std::cout << moved << " grains changed subdomain\n";
     run("reconstructCase", parallel_.path());
     Census const after = census(parallel_.path() / end), serial = census(serial_.path() / end);
     EXPECT_EQ(after.radius, before.radius);  // every grain once, its size (and mass) its own

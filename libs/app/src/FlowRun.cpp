@@ -539,6 +539,10 @@ int runFlowSolverParallel(caseio::CaseDirectory const& run, std::ostream& log, s
         parallel.agreeOn([&] {
             if (root) run.removeStaleTemporaries();
             flow = readFlowCase(run, out);
+            if (!fs::exists(run.root() / "system" / "decomposeParDict")) {
+                throw InputError("system/decomposeParDict: missing; -parallel runs a decomposed case: write it "
+                                 "(numberOfSubdomains N; method simple; n (nx ny 1);) and run decomposeCase first");
+            }
             caseio::Dictionary const dict = run.systemDict("decomposeParDict");
             auto const n = dict.integer("numberOfSubdomains", caseio::Range::closed(1, 1 << 20));
             if (n != ranks) {
