@@ -209,6 +209,10 @@ int run(int argc, char* argv[]) {
         ("bagnold", "fit the Bagnold profile v = A [H^1.5 - (H - z)^1.5], and v = vs - C (H - z)^n with n free, to "
                     "each profile written (with -average: to the average) over the bulk, into bagnoldFit and "
                     "bagnoldFit.dat beside it (bagnoldFit.png with -plot)")
+        ("criterion", boost::program_options::value<std::string>()->value_name("NAME"),
+         "the solid-like rule instead of layerProfileDict's `criterion`: neighbourRatio (a layer is solid-like while "
+         "its velocity exceeds the one below by less than the threshold of it), plugVelocity (while it is within the "
+         "threshold of the plug's mean), shearRate (while its shear rate is below the threshold of the largest)")
         ("bagnoldExclusion", boost::program_options::value<double>()->value_name("D"),
          "with -bagnold: the layers whose centres lie within D <d> of the base or of the free surface are left "
          "out of the fit (default 2)");
@@ -228,7 +232,13 @@ int run(int argc, char* argv[]) {
     CaseDirectory const run(commandLine.caseDir());
     std::ostream& log = std::cout;
 
-    CaseInput const in = readCase(run, log);
+    CaseInput in = readCase(run, log);
+    if (commandLine.has("criterion")) {
+        std::string const name = commandLine.values()["criterion"].as<std::string>();
+        auto const c = post::criterionNamed(name);
+        if (!c) throw InputError("-criterion '" + name + "': expected one of neighbourRatio, plugVelocity, shearRate");
+        in.settings.criterion = *c;
+    }
     auto const times = run.select(commandLine.timeSelection());
     for (auto const& t : times) {
         if (!fs::exists(t.path / "particles.vtp")) throw InputError(t.name + "/particles.vtp: missing");

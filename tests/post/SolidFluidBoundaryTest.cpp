@@ -109,4 +109,77 @@ TEST(SolidFluidBoundary, GrainsMovingAsAPlugOverShearGiveTheBoundaryThroughTheWh
     EXPECT_NEAR(f.layers[10].temperature, 0.0, 1e-15);
 }
 
+// The three criteria (BoundaryRule::criterion) on hand-made profiles of 20 layers, where each one's
+// answer is known: what each calls solid-like, and that a wrong rule would fail.
+
+BoundaryRule rule(BoundaryCriterion c) { return {0.05, 0.0, c}; }
+
+/// A no-slip Bagnold profile, v = 1 - (1 - z/H)^1.5 at the layers' centres.
+std::vector<double> bagnold() {
+    std::vector<double> v(20);
+    for (int k = 0; k < 20; ++k) v[static_cast<std::size_t>(k)] = 1.0 - std::pow(1.0 - (k + 0.5) / 20.0, 1.5);
+    return v;
+}
+
+TEST(SolidFluidBoundaryCriteria, ABagnoldProfileIsNoPlugByShearRateNorMuchOfOneByPlugVelocity) {
+    // neighbourRatio's floor: the layers whose velocity steps less than 5 % of the one below, the
+    // top 6 of 20 (0.30).
+    EXPECT_DOUBLE_EQ(findRegions(bagnold(), grid, rule(BoundaryCriterion::neighbourRatio)).solidFraction, 0.30);
+    // plugVelocity: within 5 % of the plug's running mean from the surface: v >= 0.95 or so, the
+    // top 3 (1 - (1 - z/H)^1.5 >= 0.95 for z/H >= 0.864, and the mean falls as layers join).
+    auto const plug = findRegions(bagnold(), grid, rule(BoundaryCriterion::plugVelocity));
+    EXPECT_EQ(plug.firstSolidLayer, 17);
+    EXPECT_DOUBLE_EQ(plug.solidFraction, 0.15);
+    // shearRate: the rate 1.5 (1 - z/H)^0.5 / H is zero only at the surface; the top layer's step
+    // is 0.23 of the base's, beyond 5 %: no solid-like layer at all.
+    auto const shear = findRegions(bagnold(), grid, rule(BoundaryCriterion::shearRate));
+    EXPECT_EQ(shear.firstSolidLayer, 20);
+    EXPECT_DOUBLE_EQ(shear.solidFraction, 0.0);
+    EXPECT_DOUBLE_EQ(shear.boundaryZ, 20.0);  // the boundary is the free surface
+}
+
+TEST(SolidFluidBoundaryCriteria, AUniformShearHasNoPlugByShearRate) {
+    std::vector<double> v(20);
+    for (int k = 0; k < 20; ++k) v[static_cast<std::size_t>(k)] = 0.1 * (k + 0.5);
+    EXPECT_DOUBLE_EQ(findRegions(v, grid, rule(BoundaryCriterion::shearRate)).solidFraction, 0.0);
+    // The two velocity rules keep the top layer only: 18.5 is 5.1 % below 19.5.
+    EXPECT_DOUBLE_EQ(findRegions(v, grid, rule(BoundaryCriterion::plugVelocity)).solidFraction, 0.05);
+    EXPECT_DOUBLE_EQ(findRegions(v, grid, rule(BoundaryCriterion::neighbourRatio)).solidFraction, 0.05);
+}
+
+TEST(SolidFluidBoundaryCriteria, APlugOverShearIsThePlugToWithinOneLayerByEach) {
+    // The plug is layers 6..19 (plugOverShear(6)).
+    EXPECT_EQ(findRegions(plugOverShear(6), grid, rule(BoundaryCriterion::neighbourRatio)).firstSolidLayer, 6);
+    EXPECT_EQ(findRegions(plugOverShear(6), grid, rule(BoundaryCriterion::plugVelocity)).firstSolidLayer, 6);
+    // The plug's lowest layer sees half the step below it (a centred difference): one layer up.
+    EXPECT_EQ(findRegions(plugOverShear(6), grid, rule(BoundaryCriterion::shearRate)).firstSolidLayer, 7);
+}
+
+TEST(SolidFluidBoundaryCriteria, APlugOverACreepingLayerIsThePlugNotTheCreep) {
+    // Layers 0..4 creep at 1e-3 (a near-rigid bottom), 5..9 shear up to the plug, 10..19 the plug
+    // at 1: the criteria grow down from the surface and stop at the shear zone, not at the creep.
+    std::vector<double> v(20, 1.0);
+    for (int k = 0; k < 5; ++k) v[static_cast<std::size_t>(k)] = 1e-3;
+    for (int k = 5; k < 10; ++k) v[static_cast<std::size_t>(k)] = 1e-3 + (k - 4) * (1.0 - 1e-3) / 6.0;
+    EXPECT_EQ(findRegions(v, grid, rule(BoundaryCriterion::plugVelocity)).firstSolidLayer, 10);
+    EXPECT_EQ(findRegions(v, grid, rule(BoundaryCriterion::shearRate)).firstSolidLayer, 11);
+    EXPECT_EQ(findRegions(v, grid, rule(BoundaryCriterion::neighbourRatio)).firstSolidLayer, 10);
+}
+
+TEST(SolidFluidBoundaryCriteria, ABedAtRestIsSolidLikeThroughTheFloor) {
+    // Noise about zero: every rule keeps it solid with a velocity floor above the noise.
+    std::vector<double> v(20);
+    for (int k = 0; k < 20; ++k) v[static_cast<std::size_t>(k)] = 1e-6 * ((k * 7) % 5 - 2);
+    for (auto const c : {BoundaryCriterion::neighbourRatio, BoundaryCriterion::plugVelocity, BoundaryCriterion::shearRate}) {
+        EXPECT_DOUBLE_EQ(findRegions(v, grid, {0.05, 1e-3, c}).solidFraction, 1.0) << criterionName(c);
+    }
+}
+
+TEST(SolidFluidBoundaryCriteria, NamesReadBack) {
+    for (auto const c : {BoundaryCriterion::neighbourRatio, BoundaryCriterion::plugVelocity, BoundaryCriterion::shearRate}) {
+        EXPECT_EQ(criterionNamed(criterionName(c)), c);
+    }
+    EXPECT_FALSE(criterionNamed("plug").has_value());
+}
+
 }  // namespace

@@ -13,8 +13,16 @@ LayerProfileSettings readLayerProfileSettings(caseio::Dictionary const& dict, st
     s.minVelocityDifference = dict.scalarOr("minVelocityDifference", s.minVelocityDifference, Range::nonNegative());
     s.base = dict.choiceOr("base", "meanTop", {"meanTop", "highestTop"}) == "highestTop" ? BaseSurface::highestTop
                                                                                            : BaseSurface::meanTop;
+    s.criterion = *criterionNamed(dict.choiceOr("criterion", "neighbourRatio", {"neighbourRatio", "plugVelocity", "shearRate"}));
     dict.warnUnknown(log);
     return s;
+}
+
+std::optional<BoundaryCriterion> criterionNamed(std::string_view name) {
+    for (auto const c : {BoundaryCriterion::neighbourRatio, BoundaryCriterion::plugVelocity, BoundaryCriterion::shearRate}) {
+        if (name == criterionName(c)) return c;
+    }
+    return std::nullopt;
 }
 
 }  // namespace dem::post

@@ -67,7 +67,7 @@ ProfileAverage averageProfiles(std::vector<FrameProfile> const& frames, LayerPro
     a.grid = LayerGrid(a.extent.baseZ, a.extent.surfaceZ, static_cast<int>(n));
     std::vector<double> vx;
     for (auto const& layer : a.layers) vx.push_back(layer.vx.mean);
-    a.regions = findRegions(vx, a.grid, {settings.threshold, settings.minVelocityDifference * a.velocityUnit});
+    a.regions = findRegions(vx, a.grid, {settings.threshold, settings.minVelocityDifference * a.velocityUnit, settings.criterion});
     return a;
 }
 

@@ -22,6 +22,7 @@ void setSettings(caseio::Dictionary& d, LayerProfileSettings const& s) {
     d.set("threshold", s.threshold);
     d.set("minVelocityDifference", s.minVelocityDifference);
     d.set("base", baseName(s.base));
+    d.set("criterion", std::string(criterionName(s.criterion)));
 }
 
 void setBoundary(caseio::Dictionary& d, Regions const& r, LayerGrid const& grid, double meanDiameter) {

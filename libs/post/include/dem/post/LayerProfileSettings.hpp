@@ -8,11 +8,16 @@
 ///     minVelocityDifference  0.01;     // the smallest layer-to-layer velocity step that can end
 ///                                      //   the plug, in sqrt(g <d>) (>= 0; 0: the literal rule)
 ///     base                   meanTop;  // meanTop | highestTop: the top of the base from the fixed grains
+///     criterion              neighbourRatio; // neighbourRatio | plugVelocity | shearRate: how the
+///                                      //   solid-like layers are told (SolidFluidBoundary.hpp)
 
 #include "dem/caseio/Dictionary.hpp"
 #include "dem/post/FlowExtent.hpp"
+#include "dem/post/SolidFluidBoundary.hpp"
 
 #include <iosfwd>
+#include <optional>
+#include <string_view>
 
 namespace dem::post {
 
@@ -21,7 +26,11 @@ struct LayerProfileSettings {
     double threshold = 0.05;
     double minVelocityDifference = 0.01;  ///< in units of sqrt(g <d>)
     BaseSurface base = BaseSurface::meanTop;
+    BoundaryCriterion criterion = BoundaryCriterion::neighbourRatio;
 };
+
+/// A criterion by its name (neighbourRatio, plugVelocity, shearRate); nullopt for another.
+std::optional<BoundaryCriterion> criterionNamed(std::string_view name);
 
 /// Reads the dictionary (every key has the default above), with range checks (file:line), and
 /// warns on `log` about keywords it does not know.
