@@ -35,6 +35,17 @@ void setBoundary(caseio::Dictionary& d, Regions const& r, LayerGrid const& grid,
     d.set("solidFraction", r.solidFraction);
 }
 
+/// The solid-like fraction by each criterion (solidFractionNeighbourRatio, ...PlugVelocity,
+/// ...ShearRate), for comparing the readings of the rule on one profile.
+void setEveryCriterion(caseio::Dictionary& d, std::vector<double> const& vx, LayerGrid const& grid, LayerProfileSettings const& s,
+                       double velocityUnit) {
+    for (auto const c : {BoundaryCriterion::neighbourRatio, BoundaryCriterion::plugVelocity, BoundaryCriterion::shearRate}) {
+        std::string name = criterionName(c);
+        name[0] = static_cast<char>(name[0] - 'a' + 'A');
+        d.set("solidFraction" + name, findRegions(vx, grid, {s.threshold, s.minVelocityDifference * velocityUnit, c}).solidFraction);
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> profileColumns() {
@@ -88,6 +99,7 @@ caseio::Dictionary regionsDictionary(FrameProfile const& f, LayerProfileSettings
     d.set("flowHeightByD", f.extent.height() / f.means.meanDiameter);
     d.set("bulkPackingFraction", f.extent.bulkPackingFraction);
     setBoundary(d, f.regions, f.grid, f.means.meanDiameter);
+    setEveryCriterion(d, f.vx(), f.grid, s, f.velocityUnit);
     setNumber(d, "surfaceVelocity", f.layers.back().velocity.x());
     setNumber(d, "surfaceVelocityNorm", f.surfaceVelocityNorm());
     d.set("normalizedKE", f.normalizedKE);
@@ -108,6 +120,9 @@ caseio::Dictionary averagedRegionsDictionary(ProfileAverage const& a, LayerProfi
     d.set("flowHeightByD", a.flowHeight.mean / a.means.meanDiameter);
     d.set("bulkPackingFraction", a.extent.bulkPackingFraction);
     setBoundary(d, a.regions, a.grid, a.means.meanDiameter);
+    std::vector<double> vx;
+    for (auto const& layer : a.layers) vx.push_back(layer.vx.mean);
+    setEveryCriterion(d, vx, a.grid, s, a.velocityUnit);
     setNumber(d, "surfaceVelocityNorm", a.surfaceVelocityNorm.mean);
     setNumber(d, "surfaceVelocityNormErr", a.surfaceVelocityNorm.error);
     return d;
