@@ -66,6 +66,36 @@ TEST(LayerProfile, WritesTheProfileAndRegionsOfTheContract) {
     EXPECT_EQ(regions.integer("nLayers"), 20);
 }
 
+TEST(LayerProfile, TheCriterionIsTheDictionarysOrTheCommandLinesOrShearRate) {
+    TemporaryCase run("layerProfileCriterion");
+    writeLatticeCase(run.path());  // criterion neighbourRatio
+    double const d = LatticeCase::d;
+    auto const regionsAfter = [&](std::string const& options) {
+        auto const r = runApplication("layerProfile", "-case " + run.path().string() + " -latestTime " + options);
+        EXPECT_EQ(r.status, 0) << r.output;
+        return dem::caseio::Dictionary::read(layerProfileDir(run.path()) / "0.2" / "regions", "regions");
+    };
+    auto regions = regionsAfter("");
+    EXPECT_EQ(regions.word("criterion"), "neighbourRatio");
+    EXPECT_NEAR(regions.scalar("boundaryZ"), d + 6 * d, 1e-9 * d);
+    // Every criterion's answer on the same profile (a plug over a shear zone of 6 layers).
+    EXPECT_NEAR(regions.scalar("solidFractionNeighbourRatio"), 0.70, 1e-12);
+    EXPECT_NEAR(regions.scalar("solidFractionPlugVelocity"), 0.70, 1e-12);
+    EXPECT_NEAR(regions.scalar("solidFractionShearRate"), 0.65, 1e-12);
+    regions = regionsAfter("-criterion shearRate");  // the command line wins
+    EXPECT_EQ(regions.word("criterion"), "shearRate");
+    EXPECT_NEAR(regions.scalar("boundaryZ"), d + 7 * d, 1e-9 * d);
+    // Without the keyword: shearRate.
+    fs::path const dict = run.path() / "system" / "layerProfileDict";
+    std::string text = readText(dict);
+    text.replace(text.find("criterion neighbourRatio;"), std::string("criterion neighbourRatio;").size(), "");
+    dem::test::writeCaseText(dict, text);
+    EXPECT_EQ(regionsAfter("").word("criterion"), "shearRate");
+    auto const bad = runApplication("layerProfile", "-case " + run.path().string() + " -latestTime -criterion plug");
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.output.find("expected one of neighbourRatio, plugVelocity, shearRate"), std::string::npos) << bad.output;
+}
+
 TEST(LayerProfile, AveragesTimeFoldersWithStandardErrors) {
     TemporaryCase run("layerProfileAverage");
     writeLatticeCase(run.path());

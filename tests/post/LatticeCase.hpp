@@ -53,7 +53,9 @@ inline void writeCaseText(std::filesystem::path const& file, std::string const& 
 inline void writeLatticeCaseSettings(std::filesystem::path const& root) {
     using C = LatticeCase;
     writeCaseText(root / "system" / "layerProfileDict",
-                  dictionaryHeader("system", "layerProfileDict") + "nLayers 20;\nthreshold 0.05;\n");
+                  dictionaryHeader("system", "layerProfileDict") +
+                      // The hand-counted boundaries of the application tests follow the paper's rule as read.
+                      "nLayers 20;\nthreshold 0.05;\ncriterion neighbourRatio;\n");
     writeCaseText(root / "system" / "forcePdfDict", dictionaryHeader("system", "forcePdfDict") +
                                                         "bins 4;\nbinning linear;\nnormalRange (-2 4);\n"
                                                         "tangentialRange (0 2);\n");

@@ -97,10 +97,16 @@ TEST(SolidFluidBoundary, GrainsMovingAsAPlugOverShearGiveTheBoundaryThroughTheWh
         if (layer >= 0) p.velocity(0, i) = v[static_cast<std::size_t>(layer)];
     }
     double const g = 9.81;
-    auto const f = profileFrame(p, nullptr, dem::test::periodicCell(n, d), g, LayerProfileSettings{});
+    LayerProfileSettings paper;
+    paper.criterion = BoundaryCriterion::neighbourRatio;
+    auto const f = profileFrame(p, nullptr, dem::test::periodicCell(n, d), g, paper);
     EXPECT_NEAR(f.extent.baseZ, d, 1e-15);
     EXPECT_NEAR(f.regions.boundaryZ, d + 6 * d, 1e-9 * d);
     EXPECT_DOUBLE_EQ(f.regions.solidFraction, 0.7);
+    // The default, shearRate: the plug's lowest layer shears at half the zone's rate, one layer up.
+    auto const byShear = profileFrame(p, nullptr, dem::test::periodicCell(n, d), g, LayerProfileSettings{});
+    EXPECT_NEAR(byShear.regions.boundaryZ, d + 7 * d, 1e-9 * d);
+    EXPECT_DOUBLE_EQ(byShear.regions.solidFraction, 0.65);
     for (int k = 0; k < 20; ++k) {
         EXPECT_NEAR(f.layers[static_cast<std::size_t>(k)].velocity.x(), v[static_cast<std::size_t>(k)], 1e-9) << k;
     }

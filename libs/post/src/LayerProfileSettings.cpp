@@ -13,7 +13,7 @@ LayerProfileSettings readLayerProfileSettings(caseio::Dictionary const& dict, st
     s.minVelocityDifference = dict.scalarOr("minVelocityDifference", s.minVelocityDifference, Range::nonNegative());
     s.base = dict.choiceOr("base", "meanTop", {"meanTop", "highestTop"}) == "highestTop" ? BaseSurface::highestTop
                                                                                            : BaseSurface::meanTop;
-    s.criterion = *criterionNamed(dict.choiceOr("criterion", "neighbourRatio", {"neighbourRatio", "plugVelocity", "shearRate"}));
+    s.criterion = *criterionNamed(dict.choiceOr("criterion", "shearRate", {"neighbourRatio", "plugVelocity", "shearRate"}));
     dict.warnUnknown(log);
     return s;
 }

@@ -8,7 +8,7 @@
 ///     minVelocityDifference  0.01;     // the smallest layer-to-layer velocity step that can end
 ///                                      //   the plug, in sqrt(g <d>) (>= 0; 0: the literal rule)
 ///     base                   meanTop;  // meanTop | highestTop: the top of the base from the fixed grains
-///     criterion              neighbourRatio; // neighbourRatio | plugVelocity | shearRate: how the
+///     criterion              shearRate; // shearRate | plugVelocity | neighbourRatio: how the
 ///                                      //   solid-like layers are told (SolidFluidBoundary.hpp)
 
 #include "dem/caseio/Dictionary.hpp"
@@ -26,7 +26,7 @@ struct LayerProfileSettings {
     double threshold = 0.05;
     double minVelocityDifference = 0.01;  ///< in units of sqrt(g <d>)
     BaseSurface base = BaseSurface::meanTop;
-    BoundaryCriterion criterion = BoundaryCriterion::neighbourRatio;
+    BoundaryCriterion criterion = BoundaryCriterion::shearRate;  // a Bagnold profile is no plug (docs/user/layerProfile.md)
 };
 
 /// A criterion by its name (neighbourRatio, plugVelocity, shearRate); nullopt for another.
