@@ -556,7 +556,7 @@ int runFlowSolverParallel(caseio::CaseDirectory const& run, std::ostream& log, s
                                  std::to_string(ranks) + " subdomains)");
             }
             processor.emplace(folder);
-            if (root) processor->removeStaleTemporaries();
+            processor->removeStaleTemporaries();  // each rank its own folder
             start = chooseStart(processor->times(), flow.control, processor->root());
         });
         // Every processor folder starts from the same time.
