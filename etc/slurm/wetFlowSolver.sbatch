@@ -6,7 +6,7 @@
 # The case's system/decomposeParDict cuts it into as many subdomains as the job has tasks:
 # --nodes x --ntasks-per-node, here 2 x 4 = 8 (numberOfSubdomains 8; method simple; n (4 2 1);).
 # Without processor folders the job runs decomposeCase first; with them (a job sent again after
-# its time limit, or after a raised endTime) it resumes from their latest common time. Last,
+# its time limit, or after a raised endTime) it resumes from their latest time. Last,
 # reconstructCase writes the new times into the case for the post-processing applications.
 # Outputs: log.decomposeCase, log.wetFlowSolver (appended to by each job), log.reconstructCase.
 #SBATCH --job-name=wetFlowSolver

@@ -568,8 +568,9 @@ int runFlowSolverParallel(caseio::CaseDirectory const& run, std::ostream& log, s
                         throw InputError(processorDir(run, k).string() + ": starts from time " + names[static_cast<std::size_t>(k)] +
                                          ", processor0 from " + names[0] +
                                          (flow.control.startFrom == "startTime" ? "" : " (its latest)") +
-                                         ": the processor folders are of different runs or decompositions; decompose the case again "
-                                         "(decomposeCase -force)");
+                                         ": the processor folders are of different runs or decompositions (decompose the case "
+                                         "again: decomposeCase -force), or a run stopped while its ranks were writing (remove "
+                                         "the newer time folder)");
                     }
                 }
             });
