@@ -36,29 +36,57 @@ int Decomposition::of(Eigen::Vector3d const& wrapped) const {
     return cell[0] + n[0] * cell[1];
 }
 
+namespace {
+
+/// The gap between [lo, hi) and [lo2, hi2) along a direction of period `period` (0: open),
+/// through the nearest periodic image.
+double gapBetween(double lo, double hi, double lo2, double hi2, double period) {
+    auto const gap = [&](double shift) { return std::max({0.0, lo2 + shift - hi, lo - (hi2 + shift)}); };
+    double g = gap(0.0);
+    if (period > 0.0) g = std::min({g, gap(period), gap(-period)});
+    return g;
+}
+
+}  // namespace
+
+std::pair<double, double> Decomposition::span(int k, int d) const {
+    auto const D = static_cast<std::size_t>(d);
+    double const lo = lower[D] + (d == 0 ? k % n[0] : k / n[0]) * width[D];
+    return {lo, lo + width[D]};
+}
+
 std::vector<int> Decomposition::within(Eigen::Vector3d const& wrapped, Box const& box, double reach) const {
     int const own = of(wrapped);
     double const period[2] = {box.periodX, box.periodY};
     std::vector<int> found;
-    for (int j = 0; j < n[1]; ++j) {
-        for (int i = 0; i < n[0]; ++i) {
-            int const k = i + n[0] * j;
-            if (k == own) continue;
-            // The distance from the position to the region [lo, hi) in x and in y, through the
-            // nearest periodic image where the direction is periodic.
-            double squared = 0.0;
-            for (int d = 0; d < 2; ++d) {
-                auto const D = static_cast<std::size_t>(d);
-                double const lo = lower[D] + (d == 0 ? i : j) * width[D], hi = lo + width[D];
-                double gap = std::max({0.0, lo - wrapped[d], wrapped[d] - hi});
-                if (period[d] > 0.0) {
-                    gap = std::min({gap, std::max({0.0, lo - (wrapped[d] + period[d]), wrapped[d] + period[d] - hi}),
-                                    std::max({0.0, lo - (wrapped[d] - period[d]), wrapped[d] - period[d] - hi})});
-                }
-                squared += gap * gap;
-            }
-            if (squared < reach * reach) found.push_back(k);
+    for (int k = 0; k < subdomains; ++k) {
+        if (k == own) continue;
+        // The distance from the position to the region in x and in y.
+        double squared = 0.0;
+        for (int d = 0; d < 2; ++d) {
+            auto const [lo, hi] = span(k, d);
+            double const gap = gapBetween(lo, hi, wrapped[d], wrapped[d], period[d]);
+            squared += gap * gap;
         }
+        if (squared < reach * reach) found.push_back(k);
+    }
+    return found;
+}
+
+std::vector<int> Decomposition::neighboursOf(int k, Box const& box, double reach) const {
+    double const period[2] = {box.periodX, box.periodY};
+    std::vector<int> found;
+    for (int m = 0; m < subdomains; ++m) {
+        if (m == k) continue;
+        double squared = 0.0;
+        for (int d = 0; d < 2; ++d) {
+            if (n[static_cast<std::size_t>(d)] == 1) continue;  // not cut: the same span
+            auto const [lo, hi] = span(k, d);
+            auto const [lo2, hi2] = span(m, d);
+            double const gap = gapBetween(lo, hi, lo2, hi2, period[d]);
+            squared += gap * gap;
+        }
+        if (squared < reach * reach) found.push_back(m);
     }
     return found;
 }
@@ -163,13 +191,7 @@ Frame readFrame(caseio::TimeFolder const& folder, std::string const& label, bool
 
 /// Row i of `from` into row j of `to` (every field a time folder holds).
 void copyRow(ParticleArrays const& from, Index i, ParticleArrays& to, Index j) { copyGrain(from, i, to, j); }
-void copyRow(ContactArrays const& from, Index i, ContactArrays& to, Index j) {
-    to.ids[static_cast<std::size_t>(j)] = from.ids[static_cast<std::size_t>(i)];
-    to.normalForce[j] = from.normalForce[i];
-    to.tangentialForce.col(j) = from.tangentialForce.col(i);
-    to.tangentialSpring.col(j) = from.tangentialSpring.col(i);
-    to.bridge[static_cast<std::size_t>(j)] = from.bridge[static_cast<std::size_t>(i)];
-}
+void copyRow(ContactArrays const& from, Index i, ContactArrays& to, Index j) { copyPair(from, i, to, j); }
 
 /// The rows of `from` at `rows`, in that order.
 template <class Arrays>
@@ -277,9 +299,10 @@ int runDecomposeCase(caseio::CaseDirectory const& run, std::ostream& log, Decomp
         Dictionary place("processor" + std::to_string(k) + "/constant/decomposition");
         place.set("subdomain", static_cast<std::int64_t>(k));
         place.set("numberOfSubdomains", static_cast<std::int64_t>(cut.subdomains));
-        int const i = k % cut.n[0], j = k / cut.n[0];
-        place.set("lower", Eigen::Vector3d(cut.lower[0] + i * cut.width[0], cut.lower[1] + j * cut.width[1], 0.0));
-        place.set("upper", Eigen::Vector3d(cut.lower[0] + (i + 1) * cut.width[0], cut.lower[1] + (j + 1) * cut.width[1], 0.0));
+        auto const [x0, x1] = cut.span(k, 0);
+        auto const [y0, y1] = cut.span(k, 1);
+        place.set("lower", Eigen::Vector3d(x0, y0, 0.0));
+        place.set("upper", Eigen::Vector3d(x1, y1, 0.0));
         place.set("grains", static_cast<std::int64_t>(ghosts.own[K]));
         place.set("ghosts", static_cast<std::int64_t>(ghosts.ghosts[K]));
         place.set("ghostSources", static_cast<std::int64_t>(ghosts.sources[K]));

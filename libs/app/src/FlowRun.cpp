@@ -503,21 +503,11 @@ solver::Frame ownPart(solver::Frame const& f, ParticleArrays& grains, Eigen::Mat
     auto const& c = f.contacts;
     for (Index k = 0; k < c.size(); ++k) {
         auto const& ids = c.ids[static_cast<std::size_t>(k)];
-        Index const i = p.find(ids[0]), j = p.find(ids[1]);
-        if (solver::ownsPair(p.fixed[static_cast<std::size_t>(i)], ids[0], p.fixed[static_cast<std::size_t>(j)], ids[1])) {
-            mine.push_back(k);
-        }
+        if (solver::ownsPair(p, p.find(ids[0]), p.find(ids[1]))) mine.push_back(k);
     }
     auto const m = static_cast<Index>(mine.size());
     pairs.resize(m);
-    for (Index k = 0; k < m; ++k) {
-        Index const q = mine[static_cast<std::size_t>(k)];
-        pairs.ids[static_cast<std::size_t>(k)] = c.ids[static_cast<std::size_t>(q)];
-        pairs.normalForce[k] = c.normalForce[q];
-        pairs.tangentialForce.col(k) = c.tangentialForce.col(q);
-        pairs.tangentialSpring.col(k) = c.tangentialSpring.col(q);
-        pairs.bridge[static_cast<std::size_t>(k)] = c.bridge[static_cast<std::size_t>(q)];
-    }
+    for (Index k = 0; k < m; ++k) copyPair(c, mine[static_cast<std::size_t>(k)], pairs, k);
     return solver::Frame{grains, force, pairs, f.box, f.time, f.step, f.originTime, f.originStep, &f.particles};
 }
 

@@ -142,6 +142,14 @@ void copyGrain(ParticleArrays const& from, Index i, ParticleArrays& to, Index j)
     to.fixed[static_cast<std::size_t>(j)] = from.fixed[static_cast<std::size_t>(i)];
 }
 
+void copyPair(ContactArrays const& from, Index i, ContactArrays& to, Index j) {
+    to.ids[static_cast<std::size_t>(j)] = from.ids[static_cast<std::size_t>(i)];
+    to.normalForce[j] = from.normalForce[i];
+    to.tangentialForce.col(j) = from.tangentialForce.col(i);
+    to.tangentialSpring.col(j) = from.tangentialSpring.col(i);
+    to.bridge[static_cast<std::size_t>(j)] = from.bridge[static_cast<std::size_t>(i)];
+}
+
 TimeFolderWriter::TimeFolderWriter(caseio::CaseDirectory const& run, ControlSettings const& control)
     : run_(run), control_(control) {}
 

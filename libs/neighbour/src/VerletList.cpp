@@ -27,15 +27,22 @@ VerletList::VerletList(double reach, double skin) : reach_(reach), skin_(skin) {
     if (!(reach >= 0.0)) throw std::invalid_argument("VerletList: the reach must be >= 0");
 }
 
-void VerletList::seedHistory(ContactArrays const& contacts, bool bridges) {
+std::vector<PairHistory> VerletList::historyOf(ContactArrays const& contacts, bool bridges) {
+    std::vector<PairHistory> out;
+    out.reserve(static_cast<std::size_t>(contacts.size()));
     for (Index k = 0; k < contacts.size(); ++k) {
         auto const& ids = contacts.ids[static_cast<std::size_t>(k)];
         contact::PairState s;
         s.tangentialSpring = contacts.tangentialSpring.col(k);
         s.bridge = bridges ? contacts.bridge[static_cast<std::size_t>(k)] : 0;
         s.contact = s.tangentialSpring.squaredNorm() > 0.0 ? 1 : 0;
-        seeded_[PairKey(ids[0], ids[1])] = fromLowerId(s, ids[0], ids[1]);  // spring given as seen from ids[0]
+        out.push_back({PairKey(ids[0], ids[1]), fromLowerId(s, ids[0], ids[1])});  // spring given as seen from ids[0]
     }
+    return out;
+}
+
+void VerletList::seedHistory(ContactArrays const& contacts, bool bridges) {
+    for (auto const& h : historyOf(contacts, bridges)) seeded_[h.key] = h.state;
 }
 
 void VerletList::replaceHistory(std::vector<PairHistory> const& history) {

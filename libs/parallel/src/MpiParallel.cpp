@@ -63,14 +63,6 @@ void setColumn(Eigen::Matrix3Xd& m, Index i, double const* from) {
     for (int d = 0; d < 3; ++d) m(d, i) = from[d];
 }
 
-/// The gap between [lo, hi) and [lo2, hi2) along a direction of period `period` (0: open).
-double gapBetween(double lo, double hi, double lo2, double hi2, double period) {
-    auto const gap = [&](double shift) { return std::max({0.0, lo2 + shift - hi, lo - (hi2 + shift)}); };
-    double g = gap(0.0);
-    if (period > 0.0) g = std::min({g, gap(period), gap(-period)});
-    return g;
-}
-
 class MpiDomain final : public solver::Domain {
 public:
     MpiDomain(MPI_Comm comm, app::Decomposition const& cut, Box const& box, double ghostWidth, double neighbourWidth)
@@ -78,27 +70,8 @@ public:
         MPI_Comm_rank(comm_, &rank_);
         MPI_Comm_size(comm_, &size_);
         if (cut_.subdomains != size_) throw std::invalid_argument("MpiDomain: the cut has not one subdomain per rank");
-        double const period[2] = {box.periodX, box.periodY};
-        auto const span = [&](int k, int d) {
-            int const i = d == 0 ? k % cut_.n[0] : k / cut_.n[0];
-            double const lo = cut_.lower[static_cast<std::size_t>(d)] + i * cut_.width[static_cast<std::size_t>(d)];
-            return std::pair{lo, lo + cut_.width[static_cast<std::size_t>(d)]};
-        };
-        for (int k = 0; k < size_; ++k) {
-            if (k == rank_) continue;
-            double squared = 0.0;
-            for (int d = 0; d < 2; ++d) {
-                if (cut_.n[static_cast<std::size_t>(d)] == 1) continue;  // not cut: the same span
-                auto const [lo, hi] = span(rank_, d);
-                auto const [lo2, hi2] = span(k, d);
-                double const g = gapBetween(lo, hi, lo2, hi2, period[d]);
-                squared += g * g;
-            }
-            if (squared < neighbourWidth * neighbourWidth) {
-                slot_[k] = static_cast<int>(neighbours_.size());
-                neighbours_.push_back(k);
-            }
-        }
+        neighbours_ = cut_.neighboursOf(rank_, box, neighbourWidth);
+        for (std::size_t s = 0; s < neighbours_.size(); ++s) slot_[neighbours_[s]] = static_cast<int>(s);
         sendIndex_.resize(neighbours_.size());
         receiveIndex_.resize(neighbours_.size());
     }

@@ -17,6 +17,7 @@
 #include <array>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dem::app {
@@ -33,6 +34,13 @@ struct Decomposition {
     /// The subdomains other than its own within `reach` of a position (wrapped) in x and y,
     /// across periodic seams where `box` has them: those that need the grain as a ghost.
     std::vector<int> within(Eigen::Vector3d const& wrapped, Box const& box, double reach) const;
+
+    /// Subdomain k's region along direction d (0: x, 1: y), [lower, upper).
+    std::pair<double, double> span(int k, int d) const;
+
+    /// The subdomains other than k whose regions come within `reach` of k's in the directions
+    /// that are cut, across periodic seams: those a parallel run's rank k exchanges with.
+    std::vector<int> neighboursOf(int k, Box const& box, double reach) const;
 };
 
 /// What a parallel run would exchange: for each subdomain, its own grains, the ghost grains it

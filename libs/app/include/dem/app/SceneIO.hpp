@@ -30,6 +30,8 @@ void requirePairsOfGrains(ContactArrays const& history, ParticleArrays const& gr
 
 /// Grain i of `from` into place j of `to`: every field, its mass and inverses included.
 void copyGrain(ParticleArrays const& from, Index i, ParticleArrays& to, Index j);
+/// Pair i of `from` into place j of `to`: every field of contacts.vtp.
+void copyPair(ContactArrays const& from, Index i, ContactArrays& to, Index j);
 
 /// Writes each frame as a time folder of the case.
 class TimeFolderWriter {

@@ -140,6 +140,8 @@ public:
     /// Without `bridges` (a dry law) the bridges are dropped: those of a wet history (a sample
     /// settled wet) would otherwise stay flagged on pairs that never leave contact.
     void seedHistory(ContactArrays const& contacts, bool bridges = true);
+    /// The same states by grain ids, each spring seen from the lower id (what seedHistory seeds).
+    static std::vector<PairHistory> historyOf(ContactArrays const& contacts, bool bridges = true);
 
     /// The next build takes its pair states from `history` alone, not from this list (a parallel
     /// run: the states of the pairs' owners, gathered from the subdomains).

@@ -42,6 +42,12 @@ inline bool ownsPair(std::uint8_t fI, GrainId idI, std::uint8_t fJ, GrainId idJ)
     return ghostI ? idJ < idI : idI < idJ;
 }
 
+/// ownsPair for the pair of grains i and j of `p`.
+inline bool ownsPair(ParticleArrays const& p, Index i, Index j) {
+    return ownsPair(p.fixed[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(i)], p.fixed[static_cast<std::size_t>(j)],
+                    p.id[static_cast<std::size_t>(j)]);
+}
+
 class Domain {
 public:
     virtual ~Domain() = default;

@@ -107,7 +107,7 @@ public:
     /// One subdomain of a parallel run: `scene` holds the subdomain's own grains and the history
     /// of the pairs it owns; the ghosts come from `domain`, which outlives the loop.
     TimeLoop(Law const& law, RunControl const& control, Scene& scene, Domain& domain, Walls walls = {})
-        : TimeLoop(law, control, scene, domain.exchanges() || domain.rank() == 0 ? &domain : &domain, std::move(walls)) {}
+        : TimeLoop(law, control, scene, &domain, std::move(walls)) {}
 
 private:
     TimeLoop(Law const& law, RunControl const& control, Scene& scene, Domain* domain, Walls walls)
@@ -122,7 +122,7 @@ private:
         if (domain_ != nullptr) {
             // The ghosts and the history of the pairs they form, as the files left them (no grain
             // changes owner before the first step's rebuild, where an uninterrupted run has its own).
-            std::vector<neighbour::PairHistory> history = historyOf(scene_.history);
+            std::vector<neighbour::PairHistory> history = neighbour::VerletList::historyOf(scene_.history, Law::hasCohesion);
             domain_->redistribute(p, dampingVelocity_, dampingAngularVelocity_, history, false);
             list_.replaceHistory(history);
         } else {
@@ -149,7 +149,6 @@ private:
     }
 
 public:
-
     Index step() const { return scene_.step; }
     double time() const { return scene_.timeAt(scene_.step, control_.deltaT); }
     neighbour::VerletList const& neighbours() const { return list_; }
@@ -341,11 +340,8 @@ public:
         if (domain_ != nullptr) {
             contacts = bridges = 0.0;
             list_.forEachPair([&](Index i, Index j, std::size_t k) {
+                if (!ownsPair(p, i, j)) return;
                 auto const& s = list_.states()[k];
-                if (!ownsPair(p.fixed[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(i)],
-                              p.fixed[static_cast<std::size_t>(j)], p.id[static_cast<std::size_t>(j)])) {
-                    return;
-                }
                 contacts += s.contact != 0 ? 1.0 : 0.0;
                 bridges += s.bridge != 0 ? 1.0 : 0.0;
             });
@@ -422,10 +418,8 @@ private:
                 domain_->updateGhosts(p.position, v, w);
                 return;
             }
-            std::vector<neighbour::PairHistory> history = list_.activeHistory(p, [&](Index i, Index j) {
-                return ownsPair(p.fixed[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(i)],
-                                p.fixed[static_cast<std::size_t>(j)], p.id[static_cast<std::size_t>(j)]);
-            });
+            std::vector<neighbour::PairHistory> history =
+                list_.activeHistory(p, [&](Index i, Index j) { return ownsPair(p, i, j); });
             domain_->redistribute(p, dampingVelocity_, dampingAngularVelocity_, history, true);
             list_.replaceHistory(history);
         }
@@ -479,20 +473,6 @@ private:
         collective_->agree(failureOf(f), false);
     }
 
-    /// A restart's springs and bridges (contacts.vtp, each spring seen from ids[0]) by grain ids.
-    static std::vector<neighbour::PairHistory> historyOf(ContactArrays const& contacts) {
-        std::vector<neighbour::PairHistory> out;
-        for (Index k = 0; k < contacts.size(); ++k) {
-            auto const& ids = contacts.ids[static_cast<std::size_t>(k)];
-            contact::PairState s;
-            s.tangentialSpring = contacts.tangentialSpring.col(k);
-            s.bridge = Law::hasCohesion ? contacts.bridge[static_cast<std::size_t>(k)] : 0;
-            s.contact = s.tangentialSpring.squaredNorm() > 0.0 ? 1 : 0;
-            if (ids[0] > ids[1]) s.tangentialSpring = -s.tangentialSpring;
-            out.push_back({neighbour::PairKey(ids[0], ids[1]), s});
-        }
-        return out;
-    }
 
     void permute(Eigen::Matrix3Xd& m) {
         scratch_.resize(3, m.cols());
