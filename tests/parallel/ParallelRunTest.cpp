@@ -9,6 +9,7 @@
 #include "../applications/ApplicationTestSupport.hpp"
 
 #include "dem/caseio/CaseDirectory.hpp"
+#include "dem/post/PlainTable.hpp"
 #include "dem/vtkio/ContactFile.hpp"
 #include "dem/vtkio/ParticleFile.hpp"
 
@@ -79,6 +80,16 @@ void decompose(fs::path const& root, int nx, int ny, std::string const& options 
     run("decomposeCase", root, options);
 }
 
+/// decomposeCase into nx x ny, mpirun on as many ranks, reconstructCase: the way every parallel
+/// run here is made.
+::testing::AssertionResult runDecomposed(fs::path const& root, int nx, int ny, std::string const& reconstruct = "") {
+    decompose(root, nx, ny);
+    auto const r = runParallel(nx * ny, root);
+    if (r.status != 0) return ::testing::AssertionFailure() << "mpirun exit " << r.status << ":\n" << r.output;
+    run("reconstructCase", root, reconstruct);
+    return ::testing::AssertionSuccess();
+}
+
 std::string latest(fs::path const& root) { return dem::caseio::CaseDirectory(root).latestTime()->name; }
 
 /// compareFrames.py's verdict on two time folders (bit for bit where tolerance is 0).
@@ -108,10 +119,7 @@ protected:
 TEST_F(ParallelRun, OneRankGivesTheSerialRunsBits) {
     for (auto const& c : {serial_.path(), parallel_.path()}) setSteps(c, 100, 50);
     run("wetFlowSolver", serial_.path(), "-quiet");
-    decompose(parallel_.path(), 1, 1);
-    auto const r = runParallel(1, parallel_.path());
-    ASSERT_EQ(r.status, 0) << r.output;
-    run("reconstructCase", parallel_.path());
+    ASSERT_TRUE(runDecomposed(parallel_.path(), 1, 1));
     std::string const end = latest(serial_.path());
     EXPECT_EQ(latest(parallel_.path()), end);
     expectSameFrames(serial_.path() / end, parallel_.path() / end, 0.0);
@@ -129,10 +137,7 @@ TEST_F(ParallelRun, TwoThreeAndFourRanksAndTwoOfTwoThreadsGiveTheSerialContactNe
         TemporaryCase c{"parallel-" + std::to_string(nx) + std::to_string(ny)};
         copyFlow(c.path());
         setSteps(c.path(), 100, 100);
-        decompose(c.path(), nx, ny);
-        auto const r = runParallel(nx * ny, c.path());
-        ASSERT_EQ(r.status, 0) << r.output;
-        run("reconstructCase", c.path());
+        ASSERT_TRUE(runDecomposed(c.path(), nx, ny));
         expectSameFrames(serial_.path() / end, c.path() / end, 1e-9);
     }
     // MPI + OpenMP: two ranks of two threads each.
@@ -140,10 +145,7 @@ TEST_F(ParallelRun, TwoThreeAndFourRanksAndTwoOfTwoThreadsGiveTheSerialContactNe
     copyFlow(c.path());
     setSteps(c.path(), 100, 100);
     setControl(c.path(), "writeContacts", "yes;\nthreads 2");
-    decompose(c.path(), 2, 1);
-    auto const r = runParallel(2, c.path());
-    ASSERT_EQ(r.status, 0) << r.output;
-    run("reconstructCase", c.path());
+    ASSERT_TRUE(runDecomposed(c.path(), 2, 1));
     expectSameFrames(serial_.path() / end, c.path() / end, 1e-9);
 }
 
@@ -220,6 +222,11 @@ Census census(fs::path const& folder) {
     return c;
 }
 
+/// postProcessing/energy/energy.dat of a case.
+dem::post::PlainTable energyRows(fs::path const& root) {
+    return dem::post::readPlainTable(root / "postProcessing" / "energy" / "energy.dat", "energy.dat");
+}
+
 /// The ids of a processor folder's time.
 std::set<dem::GrainId> idsIn(fs::path const& folder) {
     auto const p = dem::vtkio::readParticles(folder / "particles.vtp").particles;
@@ -256,20 +263,7 @@ TEST_F(ParallelRun, GrainsCrossingTheSeamsKeepTheirHistoryAndTheSerialState) {
     EXPECT_EQ(after.bridges, serial.bridges);
     expectSameFrames(serial_.path() / end, parallel_.path() / end, 1e-9);
     // energy.dat's sums over all ranks: the serial ones to its 10 digits, the same number of rows.
-    auto const rows = [](fs::path const& file) {
-        std::vector<std::vector<double>> out;
-        std::istringstream in(readText(file));
-        for (std::string line; std::getline(in, line);) {
-            if (line.empty() || line[0] == '#') continue;
-            std::istringstream fields(line);
-            std::vector<double> row;
-            for (double v; fields >> v;) row.push_back(v);
-            out.push_back(row);
-        }
-        return out;
-    };
-    auto const a = rows(serial_.path() / "postProcessing" / "energy" / "energy.dat");
-    auto const b = rows(parallel_.path() / "postProcessing" / "energy" / "energy.dat");
+    auto const a = energyRows(serial_.path()).rows, b = energyRows(parallel_.path()).rows;
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t k = 0; k < a.size(); ++k) {
         ASSERT_EQ(a[k].size(), b[k].size());
@@ -277,38 +271,22 @@ TEST_F(ParallelRun, GrainsCrossingTheSeamsKeepTheirHistoryAndTheSerialState) {
     }
 }
 
-/// energy.dat's rows.
-std::vector<std::vector<double>> energyRows(fs::path const& root) {
-    std::vector<std::vector<double>> out;
-    std::istringstream in(readText(root / "postProcessing" / "energy" / "energy.dat"));
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream fields(line);
-        std::vector<double> row;
-        for (double v; fields >> v;) row.push_back(v);
-        out.push_back(row);
-    }
-    return out;
-}
-
 TEST_F(ParallelRun, TenThousandStepsKeepEveryGrainAndBridgeAndTheSerialMeans) {
     for (auto const& c : {serial_.path(), parallel_.path()}) setSteps(c, 10000, 5000);
     run("wetFlowSolver", serial_.path(), "-quiet");
-    decompose(parallel_.path(), 2, 2);
-    auto const r = runParallel(4, parallel_.path());
-    ASSERT_EQ(r.status, 0) << r.output;
-    run("reconstructCase", parallel_.path());
+    ASSERT_TRUE(runDecomposed(parallel_.path(), 2, 2));
     std::string const end = latest(serial_.path());
     Census const before = census(parallel_.path() / start), after = census(parallel_.path() / end);
     EXPECT_EQ(after.radius, before.radius);  // every grain once, with its size (and mass)
     // The bridges of the last frame, each once, are those the last energy row counted.
-    auto const rows = energyRows(parallel_.path()), serialRows = energyRows(serial_.path());
+    auto const table = energyRows(parallel_.path());
+    auto const& rows = table.rows;
+    auto const serialRows = energyRows(serial_.path()).rows;
     ASSERT_EQ(rows.size(), serialRows.size());
-    ASSERT_GE(rows.back().size(), 5u);
-    EXPECT_EQ(static_cast<double>(after.bridges), rows.back()[4]);
+    EXPECT_EQ(static_cast<double>(after.bridges), rows.back()[table.column("bridges")]);
     // KE*, contacts and bridges over the run: the serial run's means within two standard
     // deviations of the serial samples.
-    for (std::size_t column : {2u, 3u, 4u}) {
+    for (std::size_t column : {table.column("normalizedKE"), table.column("contacts"), table.column("bridges")}) {
         double mean = 0.0, serialMean = 0.0, squares = 0.0;
         for (std::size_t k = 0; k < rows.size(); ++k) {
             mean += rows[k][column];
@@ -355,16 +333,13 @@ TEST_F(ParallelRun, RestartFromTheProcessorFoldersIsBitForBit) {
 
 TEST_F(ParallelRun, AReconstructedRunResumesSeriallyAndOnAnotherNumberOfRanks) {
     setSteps(parallel_.path(), 100, 100);
-    decompose(parallel_.path(), 2, 1);
-    auto r = runParallel(2, parallel_.path());
-    ASSERT_EQ(r.status, 0) << r.output;
-    run("reconstructCase", parallel_.path(), "-latestTime");
+    ASSERT_TRUE(runDecomposed(parallel_.path(), 2, 1, "-latestTime"));
     fs::remove_all(serial_.path());
     fs::copy(parallel_.path(), serial_.path(), fs::copy_options::recursive);
     for (auto const& c : {serial_.path(), parallel_.path()}) setSteps(c, 200, 100);
     run("wetFlowSolver", serial_.path(), "-quiet");
     decompose(parallel_.path(), 2, 2, "-latestTime -force");
-    r = runParallel(4, parallel_.path());
+    auto const r = runParallel(4, parallel_.path());
     ASSERT_EQ(r.status, 0) << r.output;
     run("reconstructCase", parallel_.path(), "-latestTime");
     std::string const end = latest(serial_.path());

@@ -29,7 +29,7 @@ FrameProfile profileFrame(ParticleArrays const& p, ContactArrays const* contacts
     f.hasContacts = contacts != nullptr;
     std::vector<int> const counts = contacts ? touchingContactsPerGrain(p, *contacts, box) : std::vector<int>{};
     f.layers = layerAverages(p, f.grid, f.section.area(), counts);
-    f.regions = findRegions(f.vx(), f.grid, {settings.threshold, settings.minVelocityDifference * f.velocityUnit, settings.criterion});
+    f.regions = findRegions(f.vx(), f.grid, settings.rule(f.velocityUnit));
     f.normalizedKE = normalizedKineticEnergy(p, gravity);
     return f;
 }

@@ -65,10 +65,15 @@ ProfileAverage averageProfiles(std::vector<FrameProfile> const& frames, LayerPro
     a.flowHeight = over([](FrameProfile const& f) { return f.extent.height(); });
     a.surfaceVelocityNorm = over([](FrameProfile const& f) { return f.surfaceVelocityNorm(); });
     a.grid = LayerGrid(a.extent.baseZ, a.extent.surfaceZ, static_cast<int>(n));
-    std::vector<double> vx;
-    for (auto const& layer : a.layers) vx.push_back(layer.vx.mean);
-    a.regions = findRegions(vx, a.grid, {settings.threshold, settings.minVelocityDifference * a.velocityUnit, settings.criterion});
+    a.regions = findRegions(a.vx(), a.grid, settings.rule(a.velocityUnit));
     return a;
+}
+
+std::vector<double> ProfileAverage::vx() const {
+    std::vector<double> v;
+    v.reserve(layers.size());
+    for (auto const& layer : layers) v.push_back(layer.vx.mean);
+    return v;
 }
 
 }  // namespace dem::post

@@ -42,7 +42,7 @@ void setEveryCriterion(caseio::Dictionary& d, std::vector<double> const& vx, Lay
     for (auto const c : {BoundaryCriterion::neighbourRatio, BoundaryCriterion::plugVelocity, BoundaryCriterion::shearRate}) {
         std::string name = criterionName(c);
         name[0] = static_cast<char>(name[0] - 'a' + 'A');
-        d.set("solidFraction" + name, findRegions(vx, grid, {s.threshold, s.minVelocityDifference * velocityUnit, c}).solidFraction);
+        d.set("solidFraction" + name, findRegions(vx, grid, s.rule(velocityUnit, c)).solidFraction);
     }
 }
 
@@ -120,9 +120,7 @@ caseio::Dictionary averagedRegionsDictionary(ProfileAverage const& a, LayerProfi
     d.set("flowHeightByD", a.flowHeight.mean / a.means.meanDiameter);
     d.set("bulkPackingFraction", a.extent.bulkPackingFraction);
     setBoundary(d, a.regions, a.grid, a.means.meanDiameter);
-    std::vector<double> vx;
-    for (auto const& layer : a.layers) vx.push_back(layer.vx.mean);
-    setEveryCriterion(d, vx, a.grid, s, a.velocityUnit);
+    setEveryCriterion(d, a.vx(), a.grid, s, a.velocityUnit);
     setNumber(d, "surfaceVelocityNorm", a.surfaceVelocityNorm.mean);
     setNumber(d, "surfaceVelocityNormErr", a.surfaceVelocityNorm.error);
     return d;

@@ -34,7 +34,7 @@ int plugBottom(std::vector<double> const& vx, BoundaryRule const& rule) {
 
 /// shearRate: the lowest layer, from the top, whose shear rate stays within the threshold of the
 /// largest; n where even the top layer shears.
-int shearBottom(std::vector<double> const& vx, LayerGrid const& grid, BoundaryRule const& rule) {
+int shearBottom(std::vector<double> const& vx, BoundaryRule const& rule) {
     int const n = static_cast<int>(vx.size());
     if (n == 1) return 0;
     // The velocity step across each layer (a centred difference, one-sided at the ends), per layer.
@@ -46,7 +46,6 @@ int shearBottom(std::vector<double> const& vx, LayerGrid const& grid, BoundaryRu
         step[static_cast<std::size_t>(k)] = s;
         if (s > largest) largest = s;  // NaN never the largest
     }
-    (void)grid;
     int k = n;
     while (k >= 1) {
         double const s = step[static_cast<std::size_t>(k - 1)];
@@ -64,7 +63,7 @@ Regions findRegions(std::vector<double> const& vx, LayerGrid const& grid, Bounda
     }
     Regions r;
     if (rule.criterion != BoundaryCriterion::neighbourRatio) {
-        r.firstSolidLayer = rule.criterion == BoundaryCriterion::plugVelocity ? plugBottom(vx, rule) : shearBottom(vx, grid, rule);
+        r.firstSolidLayer = rule.criterion == BoundaryCriterion::plugVelocity ? plugBottom(vx, rule) : shearBottom(vx, rule);
         r.boundaryFound = r.firstSolidLayer > 0;
         r.boundaryZ = grid.lower(r.firstSolidLayer);
         r.solidFraction = static_cast<double>(grid.count - r.firstSolidLayer) / grid.count;

@@ -27,6 +27,13 @@ struct LayerProfileSettings {
     double minVelocityDifference = 0.01;  ///< in units of sqrt(g <d>)
     BaseSurface base = BaseSurface::meanTop;
     BoundaryCriterion criterion = BoundaryCriterion::shearRate;  // a Bagnold profile is no plug (docs/user/layerProfile.md)
+
+    /// The boundary rule of these settings for velocities in m/s (`velocityUnit`: sqrt(g <d>)
+    /// [m/s]), by the settings' criterion or by `other`.
+    BoundaryRule rule(double velocityUnit) const { return rule(velocityUnit, criterion); }
+    BoundaryRule rule(double velocityUnit, BoundaryCriterion other) const {
+        return {threshold, minVelocityDifference * velocityUnit, other};
+    }
 };
 
 /// A criterion by its name (neighbourRatio, plugVelocity, shearRate); nullopt for another.

@@ -32,6 +32,9 @@ struct ProfileAverage {
     Regions regions;                    ///< from the mean vx
     SampleMeans means;                  ///< of the first frame
     double velocityUnit = 0;            ///< of the first frame
+
+    /// The layers' mean down-slope velocities, bottom to top.
+    std::vector<double> vx() const;
 };
 
 /// Mean and standard error of `values` (NaN values are left out).
