@@ -170,11 +170,11 @@ void writeAverage(CaseDirectory const& run, std::vector<TimeFolder> const& times
     }
 }
 
-void writeTimeSeries(CaseDirectory const& run, std::vector<post::FrameProfile> const& frames,
+void writeTimeSeries(CaseDirectory const& run, std::vector<post::FrameProfile> const& frames, post::LayerProfileSettings const& settings,
                      std::optional<post::PlainTable> const& energy, bool plot, std::ostream& log) {
     fs::path const folder = run.postProcessingDir(application, "timeSeries");
     std::vector<std::vector<double>> rows;
-    for (auto const& f : frames) rows.push_back(post::boundarySeriesRow(f));
+    for (auto const& f : frames) rows.push_back(post::boundarySeriesRow(f, settings));
     dem::caseio::writeTable(folder / "boundary.dat", post::boundarySeriesColumns(), rows);
     fs::path const keFile = folder / "kineticEnergy.dat";
     if (energy) {
@@ -281,7 +281,7 @@ int run(int argc, char* argv[]) {
         }
     }
     if (average) writeAverage(run, times, *averaged, averageFit, in, plot, log);
-    if (series) writeTimeSeries(run, frames, energy, plot, log);
+    if (series) writeTimeSeries(run, frames, in.settings, energy, plot, log);
     return 0;
 }
 

@@ -7,6 +7,7 @@ add_library(dem_caseio
   src/CaseDirectory.cpp
   src/Dictionary.cpp
   src/DictionaryParser.cpp
+  src/DictionaryText.cpp
   src/DictionaryWriter.cpp
   src/EditDistance.cpp
   src/GuardedMain.cpp

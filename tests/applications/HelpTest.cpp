@@ -1,4 +1,4 @@
-// Each of the six executables answers -help with its purpose and options (issue 2, "Done when"),
+// Each of the executables answers -help with its purpose and options (issue 2, "Done when"),
 // and an unknown option is one clear error with a non-zero exit.
 
 #include "ApplicationTestSupport.hpp"
@@ -23,9 +23,9 @@ TEST_P(Help, RejectsAnUnknownOption) {
     EXPECT_NE(r.output.find("nonsenseOption"), std::string::npos) << r.output;
 }
 
-INSTANTIATE_TEST_SUITE_P(EightApplications, Help,
+INSTANTIATE_TEST_SUITE_P(TenApplications, Help,
                          ::testing::Values("packGenerator", "baseGlue", "wetFlowSolver", "layerProfile", "forcePdf",
-                                           "steadyState", "decomposeCase", "reconstructCase"));
+                                           "steadyState", "decomposeCase", "reconstructCase", "caseDict", "parameterStudy"));
 
 TEST(Help, PostProcessingApplicationsOfferTimeSelection) {
     for (char const* app : {"layerProfile", "forcePdf"}) {

@@ -21,7 +21,7 @@ import sys
 import unicodedata
 
 APPLICATIONS = ["packGenerator", "baseGlue", "wetFlowSolver", "layerProfile", "steadyState", "forcePdf", "decomposeCase",
-                "reconstructCase"]
+                "reconstructCase", "caseDict", "parameterStudy"]
 PAGE_SECTIONS = ["Synopsis", "Options", "Outputs", "Exit status", "Example"]
 README_LIMIT = 15000
 

@@ -12,3 +12,7 @@ if(TARGET dem::parallel)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR} wetInclinedPlane -parallel 2)
   set_tests_properties(tutorials:wetInclinedPlane-parallel PROPERTIES LABELS "tutorials;parallel" TIMEOUT 900)
 endif()
+# The sensitivity study of the wet tutorial, shortened: parameterStudy over five variants and three angles.
+add_test(NAME tutorials:wetInclinedPlane-sensitivity
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR} wetInclinedPlane -sensitivity)
+set_tests_properties(tutorials:wetInclinedPlane-sensitivity PROPERTIES LABELS tutorials TIMEOUT 900)

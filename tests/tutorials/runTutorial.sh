@@ -32,8 +32,9 @@ for pvd in $pvds; do
         [ -s "$dir/$folder/particles.vtp" ] || { echo "FAIL: $pvd lists $folder, which has no particles.vtp"; status=1; }
     done
 done
-# A tutorial whose Allrun takes -analyse redoes its analysis on the runs it left: the same table.
-if grep -q '^#   ./Allrun -analyse' Allrun; then
+# A tutorial whose Allrun takes -analyse redoes its analysis on the runs it left: the same table
+# (not after -sensitivity, which runs a study instead of the angles).
+if grep -q '^#   ./Allrun -analyse' Allrun && [[ " ${options[*]} " != *" -sensitivity "* ]]; then
     table=$(find . -path '*comparison/paperComparison.dat' | head -n 1)
     [ -n "$table" ] && cp "$table" "$work/table.before"
     if ! ./Allrun -analyse > "$work/analyse.log" 2>&1; then

@@ -87,6 +87,8 @@ double largestSeamOverlap(ParticleArrays const& p, Box const& box) {
 
 }  // namespace
 
+void checkBaseGlueDict(caseio::CaseDirectory const& run, std::ostream& log) { (void)readGlueSettings(run, log); }
+
 int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, BaseGlueOptions const& options) {
     auto const wallStart = std::chrono::steady_clock::now();
     GlueSettings s = readGlueSettings(run, log);

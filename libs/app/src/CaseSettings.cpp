@@ -3,6 +3,7 @@
 #include "dem/caseio/InputError.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <ostream>
 #include <string>
@@ -69,9 +70,10 @@ CapillaryProperties readCapillaryProperties(caseio::CaseDirectory const& run, do
     double const fallbackVolume = std::pow(0.1 * meanDiameter, 3);
     c.bridgeVolume = d.scalarOr("bridgeVolume", fallbackVolume, Range::positive());
     if (c.bridgeVolume > std::pow(meanDiameter, 3)) {
+        char cube[32];
+        std::snprintf(cube, sizeof cube, "%.4g", std::pow(meanDiameter, 3));
         throw d.errorAt("bridgeVolume", "'bridgeVolume' " + d.valueText("bridgeVolume") + " m^3 is more than a cube of the mean diameter (" +
-                                            std::to_string(std::pow(meanDiameter, 3)) +
-                                            " m^3): the liquid bridge law holds for pendular bridges, far smaller than the grains");
+                                            cube + " m^3): the liquid bridge law holds for pendular bridges, far smaller than the grains");
     }
     c.viscosity = d.scalarOr("viscosity", 0.0, Range::nonNegative());
     c.roughness = d.scalarOr("roughness", 1e-3 * meanDiameter, Range::positive());

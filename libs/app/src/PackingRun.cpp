@@ -120,6 +120,12 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, double nor
 
 }  // namespace
 
+void checkPackGeneratorDict(caseio::CaseDirectory const& run, std::ostream& log) {
+    double const kn = run.hasConstantDict("granularProperties") ? readGranularProperties(run, log).normalStiffness
+                                                                 : GranularProperties{}.normalStiffness;
+    (void)readPackingSettings(run, kn, log);
+}
+
 int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, PackingOptions const& options) {
     auto const wallStart = std::chrono::steady_clock::now();
     GranularProperties granular = readGranularProperties(run, log);

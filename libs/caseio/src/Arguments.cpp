@@ -81,10 +81,19 @@ bool CommandLine::parse(int argc, char const* const* argv, std::ostream& out)
             printHelp(out);
             return false;
         }
-        if (values_.count(strayArguments) != 0) {
-            std::string const first = values_[strayArguments].as<std::vector<std::string>>().front();
-            throw InputError("unexpected argument '" + first + "': options start with '-'" +
-                             seeHelp);
+        std::vector<std::string> stray;
+        if (values_.count(strayArguments) != 0) stray = values_[strayArguments].as<std::vector<std::string>>();
+        positional_.clear();
+        if (!info_.positional.empty()) {
+            if (stray.empty()) {
+                throw InputError(info_.name + " needs " + info_.positional + ", " + info_.positionalMeaning + seeHelp);
+            }
+            positional_ = stray.front();
+            stray.erase(stray.begin());
+        }
+        if (!stray.empty()) {
+            throw InputError("unexpected argument '" + stray.front() + "': options start with '-'" +
+                             (info_.positional.empty() ? "" : ", and " + info_.positional + " is given once") + seeHelp);
         }
         po::notify(values_);
     } catch (po::unknown_option const& e) {
@@ -142,9 +151,12 @@ void CommandLine::printHelp(std::ostream& out) const
             lines.emplace_back(std::move(name), option->description());
         }
     }
-    out << "Usage: " << info_.name << " [OPTIONS]\n\n";
+    out << "Usage: " << info_.name << " [OPTIONS]" << (info_.positional.empty() ? "" : " " + info_.positional) << "\n\n";
     if (!info_.purpose.empty()) {
         out << info_.purpose << "\n\n";
+    }
+    if (!info_.positional.empty()) {
+        out << info_.positional << ": " << info_.positionalMeaning << "\n\n";
     }
     out << "Options:\n";
     for (auto const& [name, description] : lines) {

@@ -98,10 +98,14 @@ public:
         while (true) {
             skipWhitespaceAndComments();
             if (position_ >= text_.size()) {
-                tokens.push_back({LexToken::Kind::end, "", line_, line_});
+                tokens.push_back({LexToken::Kind::end, "", line_, line_, text_.size(), text_.size()});
                 return tokens;
             }
-            tokens.push_back(next());
+            std::size_t const start = position_;
+            LexToken token = next();
+            token.begin = start;
+            token.end = position_;
+            tokens.push_back(std::move(token));
         }
     }
 

@@ -3,6 +3,7 @@
 /// Splits the text of an OpenFOAM-syntax dictionary into tokens, dropping whitespace and both
 /// kinds of comment. Internal to dem_caseio.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,8 @@ struct LexToken {
     std::string text;
     int line = 0;     ///< 1-based line on which the token starts
     int endLine = 0;  ///< the line on which it ends (later than `line` for a multi-line string)
+    std::size_t begin = 0;  ///< byte offset of its first character in the text
+    std::size_t end = 0;    ///< byte offset just past its last character (a string's closing quote)
 };
 
 /// The tokens of `text`, ending with one `end` token. Throws InputError, prefixed with

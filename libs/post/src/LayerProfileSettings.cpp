@@ -2,6 +2,14 @@
 
 #include <ostream>
 
+namespace {
+
+constexpr dem::post::BoundaryCriterion everyCriterion[] = {dem::post::BoundaryCriterion::neighbourRatio,
+                                                          dem::post::BoundaryCriterion::plugVelocity,
+                                                          dem::post::BoundaryCriterion::shearRate};
+
+}  // namespace
+
 namespace dem::post {
 
 using caseio::Range;
@@ -23,6 +31,25 @@ std::optional<BoundaryCriterion> criterionNamed(std::string_view name) {
         if (name == criterionName(c)) return c;
     }
     return std::nullopt;
+}
+
+std::vector<std::string> everyCriterionFractionNames() {
+    std::vector<std::string> names;
+    for (BoundaryCriterion const c : everyCriterion) {
+        std::string name = criterionName(c);
+        name[0] = static_cast<char>(name[0] - 'a' + 'A');
+        names.push_back("solidFraction" + name);
+    }
+    return names;
+}
+
+std::vector<double> everyCriterionFractions(std::vector<double> const& vx, LayerGrid const& grid,
+                                            LayerProfileSettings const& settings, double velocityUnit) {
+    std::vector<double> fractions;
+    for (BoundaryCriterion const c : everyCriterion) {
+        fractions.push_back(findRegions(vx, grid, settings.rule(velocityUnit, c)).solidFraction);
+    }
+    return fractions;
 }
 
 }  // namespace dem::post

@@ -39,11 +39,9 @@ void setBoundary(caseio::Dictionary& d, Regions const& r, LayerGrid const& grid,
 /// ...ShearRate), for comparing the readings of the rule on one profile.
 void setEveryCriterion(caseio::Dictionary& d, std::vector<double> const& vx, LayerGrid const& grid, LayerProfileSettings const& s,
                        double velocityUnit) {
-    for (auto const c : {BoundaryCriterion::neighbourRatio, BoundaryCriterion::plugVelocity, BoundaryCriterion::shearRate}) {
-        std::string name = criterionName(c);
-        name[0] = static_cast<char>(name[0] - 'a' + 'A');
-        d.set("solidFraction" + name, findRegions(vx, grid, s.rule(velocityUnit, c)).solidFraction);
-    }
+    std::vector<std::string> const names = everyCriterionFractionNames();
+    std::vector<double> const fractions = everyCriterionFractions(vx, grid, s, velocityUnit);
+    for (std::size_t k = 0; k < names.size(); ++k) d.set(names[k], fractions[k]);
 }
 
 }  // namespace

@@ -6,12 +6,14 @@
 namespace dem::post {
 
 std::vector<std::string> boundarySeriesColumns() {
-    return {"time",          "baseZ",         "surfaceZ",           "flowHeight",  "boundaryZ",
-            "boundaryHeightByD", "solidFraction", "surfaceVelocityNorm", "normalizedKE", "flowHeightByD"};
+    std::vector<std::string> columns{"time",          "baseZ",         "surfaceZ",           "flowHeight",  "boundaryZ",
+                                     "boundaryHeightByD", "solidFraction", "surfaceVelocityNorm", "normalizedKE", "flowHeightByD"};
+    for (std::string const& name : everyCriterionFractionNames()) columns.push_back(name);
+    return columns;
 }
 
-std::vector<double> boundarySeriesRow(FrameProfile const& f) {
-    return {f.time,
+std::vector<double> boundarySeriesRow(FrameProfile const& f, LayerProfileSettings const& settings) {
+    std::vector<double> row{f.time,
             f.extent.baseZ,
             f.extent.surfaceZ,
             f.extent.height(),
@@ -21,6 +23,8 @@ std::vector<double> boundarySeriesRow(FrameProfile const& f) {
             f.surfaceVelocityNorm(),
             f.normalizedKE,
             f.extent.height() / f.means.meanDiameter};
+    for (double const fraction : everyCriterionFractions(f.vx(), f.grid, settings, f.velocityUnit)) row.push_back(fraction);
+    return row;
 }
 
 std::vector<std::string> kineticEnergyColumns() { return {"time", "normalizedKE", "kineticEnergy"}; }

@@ -17,6 +17,10 @@ struct BaseGlueOptions {
     bool quiet = false;
 };
 
+/// Reads and checks system/baseGlueDict as runBaseGlue does (InputError, warnings on `log`), without
+/// running anything: caseDict's check of an edit.
+void checkBaseGlueDict(caseio::CaseDirectory const& run, std::ostream& log);
+
 /// Exit status: 0 done, 3 numerical failure or no settling; InputError propagates.
 int runBaseGlue(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, BaseGlueOptions const& options);
 

@@ -17,7 +17,12 @@ struct PackingOptions {
     bool quiet = false;      ///< no progress lines
 };
 
+/// Reads and checks system/packGeneratorDict as runPackGenerator does (InputError, warnings on
+/// `log`), without running anything: caseDict's check of an edit.
+void checkPackGeneratorDict(caseio::CaseDirectory const& run, std::ostream& log);
+
 /// Exit status: 0 done, 3 numerical failure; InputError propagates.
+
 int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, PackingOptions const& options);
 
 }  // namespace dem::app

@@ -30,6 +30,11 @@ struct ApplicationInfo {
     std::string name;     ///< "layerProfile"
     std::string purpose;  ///< one sentence: "Computes depth profiles of ..."
     bool timeSelection = false;  ///< offers -time and -latestTime (the post-processing apps)
+    /// The one argument that is not an option, as the usage line names it ("FILE"); empty: none
+    /// is taken (any is refused).
+    std::string positional = {};
+    /// What that argument is, for -help and for the message when it is missing.
+    std::string positionalMeaning = {};
 };
 
 class CommandLine {
@@ -55,6 +60,9 @@ public:
     /// neither). InputError for a malformed -time list.
     TimeSelection timeSelection() const;
 
+    /// The argument named by ApplicationInfo::positional (parse() refuses a command line without it).
+    std::string const& positional() const { return positional_; }
+
     /// True if option `name` (long name, without the dash) was given on the command line.
     bool has(std::string const& name) const;
 
@@ -68,6 +76,7 @@ private:
     boost::program_options::options_description common_;
     boost::program_options::options_description own_;
     boost::program_options::variables_map values_;
+    std::string positional_;
 };
 
 }  // namespace dem::caseio

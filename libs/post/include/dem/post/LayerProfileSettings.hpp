@@ -17,7 +17,9 @@
 
 #include <iosfwd>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace dem::post {
 
@@ -35,6 +37,14 @@ struct LayerProfileSettings {
         return {threshold, minVelocityDifference * velocityUnit, other};
     }
 };
+
+/// The solid-like fraction by each criterion, named solidFractionNeighbourRatio,
+/// solidFractionPlugVelocity and solidFractionShearRate (in this order), for comparing the readings
+/// of the rule on one profile: regions, boundary.dat, compareWithPaper, parameterStudy.
+std::vector<std::string> everyCriterionFractionNames();
+/// The fractions of everyCriterionFractionNames() for the layer velocities `vx` [m/s] on `grid`.
+std::vector<double> everyCriterionFractions(std::vector<double> const& vx, LayerGrid const& grid,
+                                            LayerProfileSettings const& settings, double velocityUnit);
 
 /// A criterion by its name (neighbourRatio, plugVelocity, shearRate); nullopt for another.
 std::optional<BoundaryCriterion> criterionNamed(std::string_view name);

@@ -5,13 +5,15 @@
 ///
 /// `boundary.dat`, one row per time folder, columns
 ///     time baseZ surfaceZ flowHeight boundaryZ boundaryHeightByD solidFraction
-///     surfaceVelocityNorm normalizedKE flowHeightByD
+///     surfaceVelocityNorm normalizedKE flowHeightByD solidFractionNeighbourRatio
+///     solidFractionPlugVelocity solidFractionShearRate
 /// (heights ...Z in case coordinates [m], ...ByD above the top of the base over <d>; normalizedKE of the frame itself: <m v^2/2> / (<m> g <d>/2) over its mobile grains).
 ///
 /// `kineticEnergy.dat`: the rows of postProcessing/energy/energy.dat within the selected times,
 /// columns `time normalizedKE kineticEnergy`.
 
 #include "dem/post/FrameProfile.hpp"
+#include "dem/post/LayerProfileSettings.hpp"
 #include "dem/post/PlainTable.hpp"
 
 #include <string>
@@ -20,7 +22,7 @@
 namespace dem::post {
 
 std::vector<std::string> boundarySeriesColumns();
-std::vector<double> boundarySeriesRow(FrameProfile const& frame);
+std::vector<double> boundarySeriesRow(FrameProfile const& frame, LayerProfileSettings const& settings);
 
 std::vector<std::string> kineticEnergyColumns();
 /// The rows of energy.dat (columns `time`, `normalizedKE`, `kineticEnergy`) with from <= time <= to.
