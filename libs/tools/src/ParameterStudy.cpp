@@ -6,6 +6,7 @@
 #include "dem/caseio/AtomicFile.hpp"
 #include "dem/caseio/DictionaryText.hpp"
 #include "dem/caseio/InputError.hpp"
+#include "dem/caseio/NumberFormat.hpp"
 #include "dem/caseio/Table.hpp"
 #include "dem/post/Gnuplot.hpp"
 #include "dem/post/PlainTable.hpp"
@@ -61,19 +62,7 @@ std::set<std::string> const& studyControlKeys()
     return keys;
 }
 
-std::string numberText(double v)
-{
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.10g", v);
-    return buffer;
-}
-
-std::string shortNumber(double v)
-{
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.3g", v);
-    return buffer;
-}
+std::string numberText(double v) { return caseio::formatNumber(v, "%.10g"); }
 
 std::string duration(double seconds)
 {
@@ -107,7 +96,13 @@ double latestTime(fs::path const& caseDir)
     return latest ? latest->value : 0.0;
 }
 
-bool reached(double t, double endTime) { return t >= endTime * (1.0 - 1e-9); }
+/// True when a case's latest time is its endTime: within one time step of it, since the run
+/// stops at the last whole step before endTime when endTime is not a multiple of deltaT.
+bool reached(fs::path const& caseDir, double t, double endTime)
+{
+    double const deltaT = Dictionary::read(caseDir / "system" / "controlDict", "system/controlDict").scalarOr("deltaT", 0.0);
+    return t >= endTime * (1.0 - 1e-9) - deltaT;
+}
 
 void copyFolder(fs::path const& from, fs::path const& to)
 {
@@ -519,7 +514,7 @@ int runParameterStudy(CaseDirectory const& study, StudyOptions const& options, s
                              "): remove it to make it again, or give the variant another name");
         }
         if (!options.reportOnly) setStudyControl(r.path, s);
-        if (reached(latestTime(r.path), s.endTime)) r.state = Run::State::done;
+        if (reached(r.path, latestTime(r.path), s.endTime)) r.state = Run::State::done;
     }
     if (!options.reportOnly) {
         study.removeStaleTemporaries();
@@ -630,7 +625,7 @@ int runParameterStudy(CaseDirectory const& study, StudyOptions const& options, s
                     if (r.state != Run::State::running || r.pid != finished) continue;
                     double const t = latestTime(r.path);
                     int const rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-                    if (rc == 0 && reached(t, s.endTime)) {
+                    if (rc == 0 && reached(r.path, t, s.endTime)) {
                         r.state = Run::State::done;
                         log << application << ": " << r.name << " reached " << t << " s" << std::endl;
                     } else {
@@ -655,7 +650,7 @@ int runParameterStudy(CaseDirectory const& study, StudyOptions const& options, s
                 }
                 double const rate = advanced / elapsed();  // s of flow per wall second, all runs together
                 log << application << ": " << countIn(Run::State::done) << "/" << total << " done, running " << running.str()
-                    << " of " << s.endTime << " s; " << shortNumber(rate * 3600.0) << " s of flow per hour; about "
+                    << " of " << s.endTime << " s; " << caseio::formatNumber(rate * 3600.0, "%.3g") << " s of flow per hour; about "
                     << duration(rate > 0 ? remaining / rate : NAN) << " left" << std::endl;
             }
         }
