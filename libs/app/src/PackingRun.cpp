@@ -8,6 +8,7 @@
 #include "dem/caseio/AtomicFile.hpp"
 #include "dem/caseio/InputError.hpp"
 #include "dem/caseio/InputFile.hpp"
+#include "dem/setup/CompactionStages.hpp"
 #include "dem/setup/GeometricCompaction.hpp"
 #include "dem/setup/RandomPlacement.hpp"
 #include "dem/setup/SizeDistribution.hpp"
@@ -219,7 +220,7 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     double coordination = 0.0, packingFraction = 0.0, normalizedKE = 0.0;
     Eigen::Vector3d lower, upper;
     double stage1Time = 0.0, stage1Fraction = 0.0;
-    int stage = s.compactionStress > s.confiningStress ? 1 : 2;
+    setup::CompactionStages stages({s.compactionStress, s.confiningStress, s.stressTolerance, s.kineticEnergyThreshold});
     solver::Scene* const scenePtr = &scene;
     try {
         withContactLaw(granular, dry, [&](auto const& law) {
@@ -235,14 +236,9 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
                 packingFraction = solidVolume / w.volume();
                 coordination = 2.0 * static_cast<double>(e.contacts) / mobile;
                 normalizedKE = e.normalizedKE;
-                bool const holding = w.holding[0] && w.holding[1] && w.holding[2];
                 double const stageTarget = w.targetStress;
-                double const error = (stress / stageTarget - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff();
-                // The kinetic energy of rearranging grains scales with the stress (v^2 ~ sigma / rho):
-                // stage 1 is as quiet, relative to its stress, as stage 2 must be.
-                double const threshold = s.kineticEnergyThreshold * stageTarget / s.confiningStress;
-                bool const quiet = holding && error <= s.stressTolerance && e.normalizedKE <= threshold;
-                if (quiet && stage == 1) {
+                auto const action = stages.check(stress, stageTarget, w.holding[0] && w.holding[1] && w.holding[2], e.normalizedKE);
+                if (action == setup::CompactionStages::Action::unload) {
                     char line[300];
                     std::snprintf(line, sizeof line,
                                   "Stage 1 done at t = %.4g s: packing fraction %.4f, coordination %.3f at %.4g Pa; "
@@ -251,11 +247,10 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
                     log << line << std::flush;
                     stage1Time = loop.time();
                     stage1Fraction = packingFraction;
-                    stage = 2;
                     w.unloadTo(s.confiningStress, s.unloadingTime);
                     return false;
                 }
-                converged = quiet && stageTarget == s.confiningStress;
+                converged = action == setup::CompactionStages::Action::done;
                 return converged;
             };
             observers.progress = [&](solver::Progress const& pr) {
