@@ -82,6 +82,19 @@ TEST(LayerProfile, TheCriterionIsTheDictionarysOrTheCommandLinesOrShearRate) {
     EXPECT_NEAR(regions.scalar("solidFractionNeighbourRatio"), 0.70, 1e-12);
     EXPECT_NEAR(regions.scalar("solidFractionPlugVelocity"), 0.70, 1e-12);
     EXPECT_NEAR(regions.scalar("solidFractionShearRate"), 0.65, 1e-12);
+    // profile.dat: `region` by the dictionary's criterion, then each criterion's own column.
+    auto const profile = dem::post::readPlainTable(layerProfileDir(run.path()) / "0.2" / "profile.dat", "profile.dat");
+    ASSERT_EQ(profile.rows.size(), 20u);
+    int solid[3] = {0, 0, 0};
+    for (auto const& row : profile.rows) {
+        EXPECT_EQ(row[profile.column("region")], row[profile.column("regionNeighbourRatio")]);
+        solid[0] += static_cast<int>(row[profile.column("regionNeighbourRatio")]);
+        solid[1] += static_cast<int>(row[profile.column("regionPlugVelocity")]);
+        solid[2] += static_cast<int>(row[profile.column("regionShearRate")]);
+    }
+    EXPECT_EQ(solid[0], 14);  // 0.70 of 20 layers
+    EXPECT_EQ(solid[1], 14);
+    EXPECT_EQ(solid[2], 13);  // 0.65
     regions = regionsAfter("-criterion shearRate");  // the command line wins
     EXPECT_EQ(regions.word("criterion"), "shearRate");
     EXPECT_NEAR(regions.scalar("boundaryZ"), d + 7 * d, 1e-9 * d);

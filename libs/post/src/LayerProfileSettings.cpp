@@ -43,12 +43,27 @@ std::vector<std::string> everyCriterionFractionNames() {
     return names;
 }
 
+std::vector<std::string> everyCriterionRegionNames() {
+    std::vector<std::string> names;
+    for (BoundaryCriterion const c : everyCriterion) {
+        std::string name = criterionName(c);
+        name[0] = static_cast<char>(name[0] - 'a' + 'A');
+        names.push_back("region" + name);
+    }
+    return names;
+}
+
+std::vector<Regions> everyCriterionRegions(std::vector<double> const& vx, LayerGrid const& grid,
+                                           LayerProfileSettings const& settings, double velocityUnit) {
+    std::vector<Regions> regions;
+    for (BoundaryCriterion const c : everyCriterion) regions.push_back(findRegions(vx, grid, settings.rule(velocityUnit, c)));
+    return regions;
+}
+
 std::vector<double> everyCriterionFractions(std::vector<double> const& vx, LayerGrid const& grid,
                                             LayerProfileSettings const& settings, double velocityUnit) {
     std::vector<double> fractions;
-    for (BoundaryCriterion const c : everyCriterion) {
-        fractions.push_back(findRegions(vx, grid, settings.rule(velocityUnit, c)).solidFraction);
-    }
+    for (Regions const& r : everyCriterionRegions(vx, grid, settings, velocityUnit)) fractions.push_back(r.solidFraction);
     return fractions;
 }
 

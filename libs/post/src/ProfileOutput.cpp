@@ -47,11 +47,14 @@ void setEveryCriterion(caseio::Dictionary& d, std::vector<double> const& vx, Lay
 }  // namespace
 
 std::vector<std::string> profileColumns() {
-    return {"z", "zByD", "phi", "vx", "vxNorm", "region", "vy", "vz", "v", "vNorm", "temperature", "temperatureNorm",
-            "coordination", "mobileGrains", "zLower", "zUpper"};
+    std::vector<std::string> columns{"z", "zByD", "phi", "vx", "vxNorm", "region", "vy", "vz", "v", "vNorm", "temperature",
+                                     "temperatureNorm", "coordination", "mobileGrains", "zLower", "zUpper"};
+    for (std::string const& name : everyCriterionRegionNames()) columns.push_back(name);
+    return columns;
 }
 
-std::vector<std::vector<double>> profileRows(FrameProfile const& f) {
+std::vector<std::vector<double>> profileRows(FrameProfile const& f, LayerProfileSettings const& s) {
+    std::vector<Regions> const every = everyCriterionRegions(f.vx(), f.grid, s, f.velocityUnit);
     std::vector<std::vector<double>> rows;
     double const d = f.means.meanDiameter, u = f.velocityUnit;
     for (int k = 0; k < f.grid.count; ++k) {
@@ -61,17 +64,21 @@ std::vector<std::vector<double>> profileRows(FrameProfile const& f) {
                         f.regions.isSolid(k) ? 1.0 : 0.0, layer.velocity.y(), layer.velocity.z(), layer.velocity.norm(),
                         layer.velocity.norm() / u, layer.temperature, layer.temperature / (f.gravity * d),
                         layer.coordination, layer.mobileGrains, f.grid.lower(k), f.grid.upper(k)});
+        for (Regions const& r : every) rows.back().push_back(r.isSolid(k) ? 1.0 : 0.0);
     }
     return rows;
 }
 
 std::vector<std::string> averagedProfileColumns() {
-    return {"z",      "zByD",          "phi",     "vx",       "vxNorm",        "region",
+    std::vector<std::string> columns{"z",      "zByD",          "phi",     "vx",       "vxNorm",        "region",
             "zErr",   "zByDErr",       "phiErr",  "vxErr",    "vxNormErr",     "vNorm",
             "vNormErr", "temperatureNorm", "temperatureNormErr", "coordination", "coordinationErr"};
+    for (std::string const& name : everyCriterionRegionNames()) columns.push_back(name);
+    return columns;
 }
 
-std::vector<std::vector<double>> averagedProfileRows(ProfileAverage const& a) {
+std::vector<std::vector<double>> averagedProfileRows(ProfileAverage const& a, LayerProfileSettings const& s) {
+    std::vector<Regions> const every = everyCriterionRegions(a.vx(), a.grid, s, a.velocityUnit);
     std::vector<std::vector<double>> rows;
     for (std::size_t k = 0; k < a.layers.size(); ++k) {
         auto const& l = a.layers[k];
@@ -79,6 +86,7 @@ std::vector<std::vector<double>> averagedProfileRows(ProfileAverage const& a) {
                         a.regions.isSolid(static_cast<int>(k)) ? 1.0 : 0.0, l.z.error, l.zByD.error,
                         l.packingFraction.error, l.vx.error, l.vxNorm.error, l.vNorm.mean, l.vNorm.error,
                         l.temperatureNorm.mean, l.temperatureNorm.error, l.coordination.mean, l.coordination.error});
+        for (Regions const& r : every) rows.back().push_back(r.isSolid(static_cast<int>(k)) ? 1.0 : 0.0);
     }
     return rows;
 }

@@ -134,7 +134,7 @@ void writeBagnold(fs::path const& folder, post::BagnoldFit const& fit, std::stri
 void writeProfile(CaseDirectory const& run, TimeFolder const& t, post::FrameProfile const& f, CaseInput const& in,
                   std::optional<post::BagnoldFit> const& bagnold, bool plot, std::ostream& log) {
     fs::path const folder = run.postProcessingDir(application, t.name);
-    dem::caseio::writeTable(folder / "profile.dat", post::profileColumns(), post::profileRows(f));
+    dem::caseio::writeTable(folder / "profile.dat", post::profileColumns(), post::profileRows(f, in.settings));
     post::regionsDictionary(f, in.settings).write(folder / "regions", "regions", "postProcessing/layerProfile/" + t.name);
     if (plot) {
         plotProfile(folder, (f.regions.boundaryZ - f.extent.baseZ) / f.means.meanDiameter, "t = " + t.name + " s", false, log);
@@ -146,7 +146,7 @@ void writeAverage(CaseDirectory const& run, std::vector<TimeFolder> const& times
                   std::optional<post::BagnoldFit> const& bagnold, CaseInput const& in, bool plot, std::ostream& log) {
     std::string const name = "average_" + times.front().name + "_" + times.back().name;
     fs::path const folder = run.postProcessingDir(application, name);
-    dem::caseio::writeTable(folder / "profile.dat", post::averagedProfileColumns(), post::averagedProfileRows(average));
+    dem::caseio::writeTable(folder / "profile.dat", post::averagedProfileColumns(), post::averagedProfileRows(average, in.settings));
     post::averagedRegionsDictionary(average, in.settings)
         .write(folder / "regions", "regions", "postProcessing/layerProfile/" + name);
     double const boundaryByD = (average.regions.boundaryZ - average.extent.baseZ) / average.means.meanDiameter;

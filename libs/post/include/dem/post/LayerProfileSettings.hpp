@@ -42,6 +42,13 @@ struct LayerProfileSettings {
 /// solidFractionPlugVelocity and solidFractionShearRate (in this order), for comparing the readings
 /// of the rule on one profile: regions, boundary.dat, compareWithPaper, parameterStudy.
 std::vector<std::string> everyCriterionFractionNames();
+/// The regions of the layer velocities `vx` [m/s] on `grid` by each criterion, in the order of
+/// everyCriterionFractionNames().
+std::vector<Regions> everyCriterionRegions(std::vector<double> const& vx, LayerGrid const& grid,
+                                           LayerProfileSettings const& settings, double velocityUnit);
+/// The names of profile.dat's columns of each criterion's regions (1 solid-like, 0 fluid-like):
+/// regionNeighbourRatio, regionPlugVelocity, regionShearRate.
+std::vector<std::string> everyCriterionRegionNames();
 /// The fractions of everyCriterionFractionNames() for the layer velocities `vx` [m/s] on `grid`.
 std::vector<double> everyCriterionFractions(std::vector<double> const& vx, LayerGrid const& grid,
                                             LayerProfileSettings const& settings, double velocityUnit);

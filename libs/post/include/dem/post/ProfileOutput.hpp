@@ -31,11 +31,13 @@
 
 namespace dem::post {
 
+/// profile.dat's columns: `region` is by the settings' criterion (named in `regions`), then
+/// regionNeighbourRatio, regionPlugVelocity and regionShearRate give each criterion's.
 std::vector<std::string> profileColumns();
-std::vector<std::vector<double>> profileRows(FrameProfile const& frame);
+std::vector<std::vector<double>> profileRows(FrameProfile const& frame, LayerProfileSettings const& settings);
 
 std::vector<std::string> averagedProfileColumns();
-std::vector<std::vector<double>> averagedProfileRows(ProfileAverage const& average);
+std::vector<std::vector<double>> averagedProfileRows(ProfileAverage const& average, LayerProfileSettings const& settings);
 
 /// The `regions` dictionary of one frame: time; nLayers threshold minVelocityDifference base
 /// (the settings used); meanDiameter meanMass velocityUnit crossSectionArea; baseZ surfaceZ
