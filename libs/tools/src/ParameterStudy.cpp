@@ -327,13 +327,14 @@ std::string gnuplotQuoted(std::string const& s)
     return out + "\"";
 }
 
-/// plots.gp: time series per angle (one panel each, a line per variant) and the summary against
-/// the angle.
-std::string plotScript(StudySettings const& s, std::vector<Run> const& runs, fs::path const& study)
+/// plots.gp: time series per angle (one panel each, a line per variant; `runs` have been analysed)
+/// and the summary against the angle (a line per variant of `summarised`, those with a row).
+std::string plotScript(StudySettings const& s, std::vector<Run> const& runs, std::vector<std::size_t> const& summarised,
+                       fs::path const& study)
 {
     std::ostringstream gp;
     gp << "# Drawn by parameterStudy; redraw with: cd " << study.string() << " && gnuplot plots.gp\n"
-       << "set terminal pngcairo size 1400, 420 font \",10\" noenhanced\nset grid\nset key outside right\n";
+       << "set terminal pngcairo size 1400, 420 font \",10\" noenhanced\nset grid\n";
     auto const panels = [&](std::string const& png, std::string const& file, int column,
                             std::string const& ylabel, bool logscale) {
         gp << "set output \"" << png << "\"\nset multiplot layout 1," << s.angles.size() << " title "
@@ -341,14 +342,20 @@ std::string plotScript(StudySettings const& s, std::vector<Run> const& runs, fs:
         gp << (logscale ? "set logscale y\n" : "unset logscale y\n");
         for (std::size_t a = 0; a < s.angles.size(); ++a) {
             gp << "set title " << gnuplotQuoted(numberText(s.angles[a]) + " degrees") << "\nset xlabel \"t [s]\"\nset ylabel "
-               << gnuplotQuoted(ylabel) << "\n" << (a + 1 == s.angles.size() ? "set key outside right\n" : "unset key\n")
-               << "plot ";
+               << gnuplotQuoted(ylabel) << "\nset key bottom right font \",8\"\n";
+            if (std::none_of(runs.begin(), runs.end(), [&](Run const& r) { return r.angle == a; })) {
+                gp << "set label 2 \"no run analysed yet\" at graph 0.5, graph 0.5 center\nunset logscale y\n"
+                   << "plot [0:1] [0:1] NaN notitle\nunset label 2\n" << (logscale ? "set logscale y\n" : "");
+                continue;
+            }
+            gp << "plot ";
             bool first = true;
             for (Run const& r : runs) {
                 if (r.angle != a) continue;
                 gp << (first ? "" : ", ") << gnuplotQuoted(fs::relative(r.path / file, study).string()) << " using 1:("
                    << (logscale ? "$" + std::to_string(column) + " > 0 ? " : std::string("")) << "$" << column
-                   << (logscale ? " : 1/0" : "") << ") with lines linewidth 1.5 title " << gnuplotQuoted(s.variants[r.variant].name);
+                   << (logscale ? " : 1/0" : "") << ") with lines linewidth 1.5 linecolor " << r.variant + 1 << " title "
+                   << gnuplotQuoted(s.variants[r.variant].name);
                 first = false;
             }
             gp << "\n";
@@ -371,7 +378,7 @@ std::string plotScript(StudySettings const& s, std::vector<Run> const& runs, fs:
     panels("bridgesVsTime.png", energy, columnNumber(energyColumns, "bridges"), "liquid bridges", false);
     // The summary against the angle: a line per variant (summary.dat, column variant = index).
     gp << "set output \"summary.png\"\nset terminal pngcairo size 1400, 840 font \",10\" noenhanced\n"
-       << "unset logscale y\nset multiplot layout 2,3 title \"averages over each run's steady window (or its second half)\"\n"
+       << "unset logscale y\nset key top left font \",8\"\nset multiplot layout 2,3 title \"averages over each run's steady window (or its second half)\"\n"
        << "set xlabel \"inclination [degrees]\"\n";
     struct Panel { char const* column; char const* label; };
     for (Panel const p : {Panel{"vs", "v_s / sqrt(g <d>)"}, Panel{"vsGDropped", "v_s / sqrt(<d>), <d> in m (hypothesis)"},
@@ -379,10 +386,14 @@ std::string plotScript(StudySettings const& s, std::vector<Run> const& runs, fs:
                           Panel{"solidFractionPlugVelocity", "solid-like fraction (plugVelocity)"},
                           Panel{"solidFractionNeighbourRatio", "solid-like fraction (neighbourRatio)"}}) {
         gp << "set title " << gnuplotQuoted(p.label) << "\nset ylabel " << gnuplotQuoted(p.label) << "\nplot ";
+        bool first = true;
         for (std::size_t v = 0; v < s.variants.size(); ++v) {
-            gp << (v == 0 ? "" : ", ") << "\"summary.dat\" using ($1 == " << v << " ? $2 : 1/0):" << columnNumber(summaryColumns(), p.column)
-               << " with linespoints linewidth 1.5 title " << gnuplotQuoted(s.variants[v].name);
+            if (std::find(summarised.begin(), summarised.end(), v) == summarised.end()) continue;  // no row: gnuplot would stop
+            gp << (first ? "" : ", ") << "\"summary.dat\" using ($1 == " << v << " ? $2 : 1/0):" << columnNumber(summaryColumns(), p.column)
+               << " with linespoints linewidth 1.5 linecolor " << v + 1 << " title " << gnuplotQuoted(s.variants[v].name);
+            first = false;
         }
+        if (first) gp << "[0:1] [0:1] NaN notitle";
         gp << "\n";
     }
     gp << "unset multiplot\n";
@@ -698,8 +709,11 @@ int runParameterStudy(CaseDirectory const& study, StudyOptions const& options, s
     for (Run const& r : runs) {
         if (fs::exists(r.path / "postProcessing" / "layerProfile" / "timeSeries" / "boundary.dat")) analysed.push_back(r);
     }
-    caseio::writeFileAtomically(root / "plots.gp", plotScript(s, analysed, root));
+    std::vector<std::size_t> summarised;
+    for (auto const& row : rows) summarised.push_back(static_cast<std::size_t>(row[0]));
+    caseio::writeFileAtomically(root / "plots.gp", plotScript(s, analysed, summarised, root));
     if (auto const gnuplot = post::findGnuplot(); gnuplot && !analysed.empty()) {
+        fs::remove(root / "log.gnuplot");
         int const rc = runToEnd(*gnuplot, {"-e", "cd " + gnuplotQuoted(root.string()), (root / "plots.gp").string()}, root / "log.gnuplot");
         log << application << ": " << (rc == 0 ? "plots in " + root.string() + " (plots.gp draws them again)" : "gnuplot failed; see log.gnuplot")
             << "\n";
