@@ -163,6 +163,11 @@ void checkEditedCaseFile(fs::path const& caseDir, std::string const& relative, s
             throw caseio::InputError((at == std::string::npos ? line : line.substr(at)) + " (its application would ignore it)");
         }
     }
+    // What the application would still warn about (entries the edit did not touch).
+    std::istringstream lines(check.warnings);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.starts_with("Warning:")) log << application << ": note: the application would say: " << line << "\n";
+    }
     if (!check.checked) {
         log << application << ": note: no application checks the keywords of " << relative
             << "; the edit was checked as a dictionary only\n";
