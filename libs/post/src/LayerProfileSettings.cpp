@@ -8,6 +8,17 @@ constexpr dem::post::BoundaryCriterion everyCriterion[] = {dem::post::BoundaryCr
                                                           dem::post::BoundaryCriterion::plugVelocity,
                                                           dem::post::BoundaryCriterion::shearRate};
 
+/// `prefix` followed by each criterion's name, capitalised: solidFractionNeighbourRatio, ...
+std::vector<std::string> everyCriterionNamed(std::string const& prefix) {
+    std::vector<std::string> names;
+    for (dem::post::BoundaryCriterion const c : everyCriterion) {
+        std::string name = dem::post::criterionName(c);
+        name[0] = static_cast<char>(name[0] - 'a' + 'A');
+        names.push_back(prefix + name);
+    }
+    return names;
+}
+
 }  // namespace
 
 namespace dem::post {
@@ -33,25 +44,9 @@ std::optional<BoundaryCriterion> criterionNamed(std::string_view name) {
     return std::nullopt;
 }
 
-std::vector<std::string> everyCriterionFractionNames() {
-    std::vector<std::string> names;
-    for (BoundaryCriterion const c : everyCriterion) {
-        std::string name = criterionName(c);
-        name[0] = static_cast<char>(name[0] - 'a' + 'A');
-        names.push_back("solidFraction" + name);
-    }
-    return names;
-}
+std::vector<std::string> everyCriterionFractionNames() { return everyCriterionNamed("solidFraction"); }
 
-std::vector<std::string> everyCriterionRegionNames() {
-    std::vector<std::string> names;
-    for (BoundaryCriterion const c : everyCriterion) {
-        std::string name = criterionName(c);
-        name[0] = static_cast<char>(name[0] - 'a' + 'A');
-        names.push_back("region" + name);
-    }
-    return names;
-}
+std::vector<std::string> everyCriterionRegionNames() { return everyCriterionNamed("region"); }
 
 std::vector<Regions> everyCriterionRegions(std::vector<double> const& vx, LayerGrid const& grid,
                                            LayerProfileSettings const& settings, double velocityUnit) {
