@@ -36,7 +36,16 @@ int main(int argc, char* argv[]) {
             if (!commandLine.has(name)) continue;
             ++actions;
             request.action = action;
-            if (action == Action::set || action == Action::add) request.newValue = commandLine.values()[name].as<std::string>();
+            if (action == Action::set || action == Action::add) {
+                request.newValue = commandLine.values()[name].as<std::string>();
+                // "-set -value": Boost takes the next option for the value; a value is never an option's name.
+                for (char const* option : {"-entry", "-value", "-keywords", "-set", "-add", "-remove", "-case", "-help"}) {
+                    if (request.newValue == option) {
+                        throw dem::caseio::InputError(std::string("option '-") + name + "' needs a value, found the option '" +
+                                                      option + "' after it; see 'caseDict -help'");
+                    }
+                }
+            }
         }
         if (actions > 1) {
             throw dem::caseio::InputError("give one of -value, -keywords, -set, -add and -remove; see 'caseDict -help'");

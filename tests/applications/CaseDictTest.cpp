@@ -98,6 +98,10 @@ TEST_F(CaseDict, OtherFilesAreParsedAndTheCommandLineIsChecked) {
     r = caseDict("constant/gravity -set 1");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.output.find("-entry"), std::string::npos) << r.output;
+    r = caseDict("system/notes -entry free -set -remove");  // a forgotten value is not the next option
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("needs a value, found the option '-remove'"), std::string::npos) << r.output;
+    EXPECT_EQ(readText(run.path() / "system" / "notes"), "free words;\n");
     r = caseDict("constant/missing -keywords");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.output.find("constant/missing"), std::string::npos) << r.output;
