@@ -38,6 +38,10 @@
 
 namespace dem::app {
 
+std::vector<std::string> energyColumns() {
+    return {"time", "kineticEnergy", "normalizedKE", "contacts", "bridges", "rotationalEnergy"};
+}
+
 namespace fs = std::filesystem;
 using caseio::InputError;
 
@@ -64,7 +68,7 @@ std::string duration(double seconds) {
 class EnergyFile {
 public:
     EnergyFile(fs::path const& file, double startTime)
-        : table_(file, {"time", "kineticEnergy", "normalizedKE", "contacts", "bridges", "rotationalEnergy"}) {
+        : table_(file, energyColumns()) {
         table_.discardRowsAfter(startTime);
         std::ifstream in(file);
         std::string line;

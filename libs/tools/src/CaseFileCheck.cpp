@@ -6,6 +6,7 @@
 #include "dem/app/BaseGlueRun.hpp"
 #include "dem/app/CaseSettings.hpp"
 #include "dem/app/PackingRun.hpp"
+#include "dem/caseio/AtomicFile.hpp"
 #include "dem/caseio/CaseDirectory.hpp"
 #include "dem/caseio/InputError.hpp"
 #include "dem/core/SampleMeans.hpp"
@@ -17,7 +18,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <ostream>
@@ -137,11 +137,7 @@ CaseFileCheck checkCaseFile(fs::path const& caseDir, std::string const& relative
             if (entry.is_regular_file()) fs::copy_file(entry.path(), scratch.root() / folder / entry.path().filename());
         }
     }
-    {
-        std::ofstream out(scratch.root() / relative, std::ios::binary | std::ios::trunc);
-        out << text;
-        if (!out) throw std::runtime_error("cannot write a scratch copy of " + relative + " in " + scratch.root().string());
-    }
+    caseio::writeFileAtomically(scratch.root() / relative, text);
     CaseDirectory const original(caseDir);
     CaseDirectory const copy(scratch.root());
     std::ostringstream log;

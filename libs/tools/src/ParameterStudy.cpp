@@ -3,6 +3,7 @@
 
 #include "dem/tools/ParameterStudy.hpp"
 
+#include "dem/app/FlowRun.hpp"
 #include "dem/caseio/AtomicFile.hpp"
 #include "dem/caseio/DictionaryText.hpp"
 #include "dem/caseio/InputError.hpp"
@@ -10,6 +11,7 @@
 #include "dem/caseio/Table.hpp"
 #include "dem/post/Gnuplot.hpp"
 #include "dem/post/PlainTable.hpp"
+#include "dem/post/ProfileAverage.hpp"
 #include "dem/post/TimeSeries.hpp"
 #include "dem/tools/CaseFileCheck.hpp"
 
@@ -210,19 +212,27 @@ std::string readWhole(fs::path const& file)
     return in ? text.str() : std::string();
 }
 
+/// The edits of `v` to the files that `keep` accepts, as one line:
+/// "constant/capillaryProperties: cohesionStress 235.04; system/baseGlueDict: ...".
+template <class Keep>
+std::string editsText(StudyVariant const& v, Keep keep)
+{
+    std::string out;
+    for (auto const& [file, keys] : v.edits) {
+        if (!keep(file)) continue;
+        out += (out.empty() ? "" : "; ") + file + ":";
+        for (auto const& [key, value] : keys) out += " " + key + " " + value;
+    }
+    return out;
+}
+
 /// The record of how a variant's own sample was prepared.
 std::string sampleRecord(StudySettings const& s, StudyVariant const& v)
 {
     Dictionary d("system/parameterStudySample");
     d.set("variant", v.name);
     d.set("sample", s.sampleAsGiven);
-    std::string edits;
-    for (auto const& [file, keys] : v.edits) {
-        if (!isSampleFile(file)) continue;
-        edits += (edits.empty() ? "" : "; ") + file + ":";
-        for (auto const& [key, value] : keys) edits += " " + key + " " + value;
-    }
-    d.set("edits", edits);
+    d.set("edits", editsText(v, isSampleFile));
     return d.toString("parameterStudySample", "system");
 }
 
@@ -240,24 +250,12 @@ std::string caseRecord(StudySettings const& s, StudyVariant const& v, std::size_
 /// The averages of one finished run over its steady window (or its second half).
 struct RunSummary {
     double vs = NAN, vsErr = NAN, vsGDropped = NAN;
-    std::vector<double> fractions = std::vector<double>(3, NAN);
+    std::vector<double> fractions;  ///< in the order of post::everyCriterionFractionNames()
     double ke = NAN, contacts = NAN, bridges = NAN;
     bool steady = false, arrested = false;
     double averageFrom = NAN, endTime = NAN;
     int frames = 0;
 };
-
-std::pair<double, double> meanAndError(std::vector<double> const& v)
-{
-    if (v.empty()) return {NAN, NAN};
-    double m = 0;
-    for (double x : v) m += x;
-    m /= static_cast<double>(v.size());
-    if (v.size() < 2) return {m, NAN};
-    double s = 0;
-    for (double x : v) s += (x - m) * (x - m);
-    return {m, std::sqrt(s / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()))};
-}
 
 std::vector<double> columnFrom(post::PlainTable const& t, std::string const& name, double from)
 {
@@ -296,14 +294,18 @@ RunSummary analyse(Run const& run, std::ostream& log)
                                                     run.name + "/postProcessing/energy/energy.dat");
     std::vector<double> const vs = columnFrom(b, "surfaceVelocityNorm", r.averageFrom);
     r.frames = static_cast<int>(vs.size());
-    std::tie(r.vs, r.vsErr) = meanAndError(vs);
+    post::MeanAndError const surface = post::meanAndError(vs);
+    r.vs = surface.mean;
+    r.vsErr = surface.error;
     double const g = Dictionary::read(run.path / "constant" / "gravity", "constant/gravity").scalar("g");
     r.vsGDropped = r.vs * std::sqrt(g);
-    char const* names[] = {"solidFractionNeighbourRatio", "solidFractionPlugVelocity", "solidFractionShearRate"};
-    for (int k = 0; k < 3; ++k) r.fractions[static_cast<std::size_t>(k)] = meanAndError(columnFrom(b, names[k], r.averageFrom)).first;
-    r.ke = meanAndError(columnFrom(e, "normalizedKE", r.averageFrom)).first;
-    r.contacts = meanAndError(columnFrom(e, "contacts", r.averageFrom)).first;
-    r.bridges = meanAndError(columnFrom(e, "bridges", r.averageFrom)).first;
+    r.fractions.clear();
+    for (std::string const& name : post::everyCriterionFractionNames()) {
+        r.fractions.push_back(post::meanAndError(columnFrom(b, name, r.averageFrom)).mean);
+    }
+    r.ke = post::meanAndError(columnFrom(e, "normalizedKE", r.averageFrom)).mean;
+    r.contacts = post::meanAndError(columnFrom(e, "contacts", r.averageFrom)).mean;
+    r.bridges = post::meanAndError(columnFrom(e, "bridges", r.averageFrom)).mean;
     r.endTime = e.rows.empty() ? NAN : e.rows.back()[e.column("time")];
     return r;
 }
@@ -367,7 +369,7 @@ std::string plotScript(StudySettings const& s, std::vector<Run> const& runs, std
     std::string const series = "postProcessing/layerProfile/timeSeries/boundary.dat";
     std::string const energy = "postProcessing/energy/energy.dat";
     std::vector<std::string> const boundaryColumns = post::boundarySeriesColumns();
-    std::vector<std::string> const energyColumns = {"time", "kineticEnergy", "normalizedKE", "contacts", "bridges"};
+    std::vector<std::string> const energyColumns = app::energyColumns();
     panels("keVsTime.png", energy, columnNumber(energyColumns, "normalizedKE"), "KE* = <E_kin> / (<m> g <d> / 2)", true);
     panels("surfaceVelocityVsTime.png", series, columnNumber(boundaryColumns, "surfaceVelocityNorm"), "v_s / sqrt(g <d>)", false);
     panels("solidFractionShearRateVsTime.png", series, columnNumber(boundaryColumns, "solidFractionShearRate"),
@@ -416,11 +418,7 @@ bool StudyVariant::repacks() const
 
 std::string StudyVariant::describe() const
 {
-    std::string out;
-    for (auto const& [file, keys] : edits) {
-        out += (out.empty() ? "" : "; ") + file + ":";
-        for (auto const& [key, value] : keys) out += " " + key + " " + value;
-    }
+    std::string const out = editsText(*this, [](std::string const&) { return true; });
     return out.empty() ? "(the sample's settings)" : out;
 }
 
@@ -551,8 +549,8 @@ int runParameterStudy(CaseDirectory const& study, StudyOptions const& options, s
                 }
                 continue;
             }
-            fs::path const staging = root / variant.name / (".sample.tmp." + std::to_string(::getpid()));
-            fs::remove_all(staging);
+            caseio::AtomicDirectory prepared(target);
+            fs::path const& staging = prepared.staging();
             copyFolder(s.sample / "system", staging / "system");
             copyFolder(s.sample / "constant", staging / "constant");
             fs::remove(staging / "constant" / "domain");
@@ -577,14 +575,14 @@ int runParameterStudy(CaseDirectory const& study, StudyOptions const& options, s
                 }
             }
             caseio::writeFileAtomically(staging / "system" / "parameterStudySample", record);
-            fs::rename(staging, target);
+            prepared.commit();
         }
         for (Run& r : runs) {
             if (fs::exists(r.path)) continue;
             StudyVariant const& variant = s.variants[r.variant];
             fs::path const from = samples[r.variant];
-            fs::path const staging = r.path.parent_path() / ("." + s.angleNames[r.angle] + ".tmp." + std::to_string(::getpid()));
-            fs::remove_all(staging);
+            caseio::AtomicDirectory made(r.path);
+            fs::path const& staging = made.staging();
             copyFolder(from / "0", staging / "0");
             copyFolder(from / "system", staging / "system");
             fs::remove(staging / "system" / "parameterStudySample");
@@ -605,8 +603,7 @@ int runParameterStudy(CaseDirectory const& study, StudyOptions const& options, s
             caseio::writeFileAtomically(staging / "constant" / "gravity", gravity.text());
             setStudyControl(staging, s);
             caseio::writeFileAtomically(staging / "system" / "parameterStudyRun", caseRecord(s, variant, r.angle));
-            fs::create_directories(r.path.parent_path());
-            fs::rename(staging, r.path);
+            made.commit();
         }
 
         // The runs, `jobs` at a time, with one progress line across all of them.
@@ -626,10 +623,10 @@ int runParameterStudy(CaseDirectory const& study, StudyOptions const& options, s
                 if (countIn(Run::State::running) >= static_cast<std::size_t>(jobs)) break;
                 if (r.state != Run::State::queued) continue;
                 std::ofstream(r.path / "log.wetFlowSolver", std::ios::app)
-                    << "parameterStudy: wetFlowSolver from t = " << latestTime(r.path) << " s\n";
+                    << "parameterStudy: wetFlowSolver from t = " << r.startedAt << " s\n";
                 r.pid = spawn(wetFlowSolver, {"-case", r.path.string()}, r.path / "log.wetFlowSolver");
                 r.state = Run::State::running;
-                log << application << ": started " << r.name << " from t = " << latestTime(r.path) << " s" << std::endl;
+                log << application << ": started " << r.name << " from t = " << r.startedAt << " s" << std::endl;
             }
             int status = 0;
             pid_t const finished = ::waitpid(-1, &status, WNOHANG);

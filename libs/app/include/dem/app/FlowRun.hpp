@@ -6,6 +6,8 @@
 #include "dem/caseio/CaseDirectory.hpp"
 
 #include <iosfwd>
+#include <string>
+#include <vector>
 
 namespace dem::app {
 
@@ -24,6 +26,9 @@ struct FlowRunOptions {
 
 /// Exit status: 0 done, 3 numerical failure (message on err). InputError propagates (in a parallel
 /// run from the lowest rank that failed; the others throw PeerFailure).
+/// The columns of postProcessing/energy/energy.dat, as wetFlowSolver writes them.
+std::vector<std::string> energyColumns();
+
 int runFlowSolver(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, FlowRunOptions const& options = {});
 
 }  // namespace dem::app
