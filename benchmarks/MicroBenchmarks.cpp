@@ -8,7 +8,7 @@
 #include "ChuteScene.hpp"
 
 #include "dem/contact/Laws.hpp"
-#include "dem/neighbour/PairLoop.hpp"
+#include "dem/pairloop/PairLoop.hpp"
 #include "dem/solver/TimeLoop.hpp"
 
 #include <benchmark/benchmark.h>
@@ -41,7 +41,7 @@ solver::Scene const& developed() {
         c.endStep = 1000;
         solver::TimeLoop<Law> loop(bench::paperLaw<Law>(), c, s);
         while (loop.step() < c.endStep) loop.advance();
-        s.history = neighbour::activePairs(loop.neighbours(), s.particles, nullptr);
+        s.history = pairloop::activePairs(loop.neighbours(), s.particles, nullptr);
         s.hasForces = false;
         return s;
     }();
@@ -59,7 +59,7 @@ void pairKernel(benchmark::State& state) {
     Eigen::Matrix3Xd const v = p.velocity, w = p.angularVelocity;
     for (auto _ : state) {
         p.clearForces();
-        auto stats = neighbour::computePairForces(law, list, p, s.box, v, w, bench::dt);
+        auto stats = pairloop::computePairForces(law, list, p, s.box, v, w, bench::dt);
         benchmark::DoNotOptimize(stats);
         benchmark::ClobberMemory();
     }

@@ -6,7 +6,7 @@
 // per grain, and the phase split of the median run. Not a test: it is built by CMake and run by
 // hand or by etc/benchmark/compareLammps.
 //
-//   sceneBenchmark [--law dry|wet|both] [--steps N] [--develop N] [--repeat N] [--threads N]
+//   sceneBenchmark [--law dry|wet|both|hertz] [--steps N] [--develop N] [--repeat N] [--threads N]
 //                  [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged]
 //                  [--case DIR | --dry-case DIR --wet-case DIR]
 // (--case DIR: start from the latest time folder of a wetFlowSolver case instead of the built
@@ -21,7 +21,7 @@
 
 #include "dem/contact/Laws.hpp"
 #include "dem/core/SampleMeans.hpp"
-#include "dem/neighbour/PairLoop.hpp"
+#include "dem/pairloop/PairLoop.hpp"
 #include "dem/solver/TimeLoop.hpp"
 
 #include <sys/resource.h>
@@ -36,6 +36,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #ifdef _OPENMP
@@ -119,9 +120,21 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
 }
 
+/// The paper's laws, or Hertz-Mindlin grains whose normal stiffness at an overlap of 1e-3 of a
+/// mean radius is about the paper's k_n (E 7e10 Pa, nu 0.25: glass-like), e 0.5, the paper's mu.
+template <class Law>
+Law benchmarkLaw() {
+    if constexpr (std::is_same_v<Law, contact::HertzMindlinContact>) {
+        auto const normal = contact::HertzSpringDashpot::of(7e10, 0.25, 0.5, 2600.0);
+        return {normal, contact::MindlinSpringDashpot::of(7e10, 0.25, normal.dampingRatio, 0.4, 2600.0), {}, {}};
+    } else {
+        return bench::paperLaw<Law>();
+    }
+}
+
 template <class Law>
 void benchmark(char const* name, Options const& o, std::string const& caseDir) {
-    Law const law = bench::paperLaw<Law>();
+    Law const law = benchmarkLaw<Law>();
     bench::ChuteSpec spec;
     spec.mobile = o.mobile;
     solver::Scene scene = caseDir.empty() ? bench::chuteScene(spec) : bench::caseScene(caseDir);
@@ -135,7 +148,7 @@ void benchmark(char const* name, Options const& o, std::string const& caseDir) {
     {
         solver::TimeLoop<Law> loop(law, control, scene);
         while (loop.step() < develop) loop.advance();
-        scene.history = neighbour::activePairs(loop.neighbours(), scene.particles, nullptr);
+        scene.history = pairloop::activePairs(loop.neighbours(), scene.particles, nullptr);
         scene.hasForces = false;
     }
     if (!o.lammps.empty()) writeLammpsData(scene, o.lammps);
@@ -215,7 +228,7 @@ int main(int argc, char** argv) {
         else if (arg == "--lagged") o.lagged = true;
         else if (arg == "--skin") o.skinFactor = std::stod(next());
         else {
-            std::cerr << "usage: sceneBenchmark [--law dry|wet|both] [--steps N] [--develop N] [--repeat N] [--threads N]"
+            std::cerr << "usage: sceneBenchmark [--law dry|wet|both|hertz] [--steps N] [--develop N] [--repeat N] [--threads N]"
                          " [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged] [--skin F (x d_min, default 0.1)]"
                          " [--case DIR | --dry-case DIR --wet-case DIR]\n";
             return 2;
@@ -228,5 +241,6 @@ int main(int argc, char** argv) {
 #endif
     if (o.law == "dry" || o.law == "both") benchmark<contact::DryContact>("dry", o, o.dryCase);
     if (o.law == "wet" || o.law == "both") benchmark<contact::WetContact>("wet", o, o.wetCase);
+    if (o.law == "hertz") benchmark<contact::HertzMindlinContact>("hertz", o, o.dryCase);
     return 0;
 }

@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
         c.endStep = 2000;
         solver::TimeLoop<contact::WetContact> loop(bench::paperLaw<contact::WetContact>(), c, scene);
         while (loop.step() < c.endStep) loop.advance();
-        scene.history = neighbour::activePairs(loop.neighbours(), scene.particles, nullptr);
+        scene.history = pairloop::activePairs(loop.neighbours(), scene.particles, nullptr);
         scene.hasForces = false;
         scene.step = 0;
         scene.originStep = 0;

@@ -4,7 +4,7 @@
 // lanes::sqrt bit for bit std::sqrt in every lane; lanes::rsqrt, rootAndInverse and sqrtRatio
 // within a few ulps of the correctly rounded results (with AVX-512, from the hardware's estimate
 // and Newton steps); and lanes::any.
-#include "dem/core/Lanes.hpp"
+#include "dem/simd/Lanes.hpp"
 
 #include <gtest/gtest.h>
 

@@ -54,7 +54,7 @@ Run slide(double alphaDegrees, bool locked, double t1, double t2) {
     auto& p = scene.particles;
     solver::TimeLoop<contact::DryContact> loop(dryLaw(), runControl(dt0), scene);
     auto const n1 = static_cast<long>(std::lround(t1 / dt0)), n2 = static_cast<long>(std::lround(t2 / dt0));
-    neighbour::PairForceRecord record;
+    pairloop::PairForceRecord record;
     Run r{};
     double v1 = 0.0, x1 = 0.0;
     for (long n = 1; n <= n2; ++n) {

@@ -109,7 +109,7 @@ Impulses obliqueImpact(double approach, double slip) {
     Vector3d const relative0 = p.velocity.col(0) - p.velocity.col(1);
     auto const law = dryLaw();
     solver::TimeLoop<contact::DryContact> loop(law, runControl(dt0), scene);
-    neighbour::PairForceRecord record;
+    pairloop::PairForceRecord record;
     Impulses out{};
     bool started = false;
     for (int n = 0; n < 100000; ++n) {

@@ -6,16 +6,18 @@
 // forces, torques and pair states agree to round-off, on one thread and on three row blocks.
 
 #include "dem/contact/Laws.hpp"
-#include "dem/neighbour/PairLoop.hpp"
 #include "dem/neighbour/VerletList.hpp"
+#include "dem/pairloop/PairLoop.hpp"
 
 #include "LatticeScene.hpp"
+#include "OnePairLoop.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <map>
 #include <random>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -23,11 +25,17 @@ namespace {
 
 using namespace dem;
 
+/// The paper's law, or the same scene's grains as Hertz-Mindlin ones (E 1e8 Pa, nu 0.3, e 0.5).
 template <class Law>
 Law paperLaw() {
     Law law{};
-    law.normal = {1e6, 0.5};
-    law.tangential = {8e5, 0.5, 0.4};
+    if constexpr (std::is_same_v<decltype(law.normal), contact::HertzSpringDashpot>) {
+        law.normal = contact::HertzSpringDashpot::of(1e8, 0.3, 0.5, 2600.0);
+        law.tangential = contact::MindlinSpringDashpot::of(1e8, 0.3, law.normal.dampingRatio, 0.4, 2600.0);
+    } else {
+        law.normal = {1e6, 0.5};
+        law.tangential = {8e5, 0.5, 0.4};
+    }
     if constexpr (Law::hasCohesion) {
         law.cohesion.kappa = 117.52 * 1.0667e-3;
         law.cohesion.bridgeVolume = 1.214e-12;
@@ -36,6 +44,9 @@ Law paperLaw() {
     if constexpr (Law::hasViscous) law.viscous = {0.2, 1.0667e-6};
     return law;
 }
+
+using HertzMindlinWet = contact::ContactLaw<contact::HertzSpringDashpot, contact::MindlinSpringDashpot, contact::RichefeuCapillary,
+                                            contact::BridgeViscous>;
 
 /// Smaller and faster than the threads test's lattice: some contacts slide.
 void makeScene(ParticleArrays& p, Box& box, unsigned seed, double smallFraction) {
@@ -119,7 +130,7 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
         ASSERT_LT(spread, static_cast<int>(rows.size() / 8));
     }
     std::vector<typename Law::PairConstants> constants(list.pairCount());
-    neighbour::fillPairConstants(law, list, loopGrains, constants, 0, loopGrains.size());
+    pairloop::fillPairConstants(law, list, loopGrains, constants, 0, loopGrains.size());
     Oracle<Law> oracle{law, {}};
     double const dt = 1e-6;  // long steps: springs grow past the cap, gaps open past the reach
     std::size_t contacts = 0, sliding = 0, bridgedApart = 0;
@@ -128,15 +139,15 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
         oracleGrains.clearForces();
         auto const* const c = withConstants ? constants.data() : nullptr;
         if (loop == Loop::chosen) {
-            neighbour::computePairForces(law, list, loopGrains, box, loopGrains.velocity, loopGrains.angularVelocity, dt,
+            pairloop::computePairForces(law, list, loopGrains, box, loopGrains.velocity, loopGrains.angularVelocity, dt,
                                          nullptr, c);
         } else {
-            neighbour::detail::NearestImage const image = box.displacement();
+            pairloop::detail::NearestImage const image = box.displacement();
             Index const n = loopGrains.size();
-            neighbour::detail::Rows const rows{list, loopGrains, image, loopGrains.velocity, loopGrains.angularVelocity, dt,
+            pairloop::detail::Rows const rows{list, loopGrains, image, loopGrains.velocity, loopGrains.angularVelocity, dt,
                                                nullptr, 0, n, n, nullptr, nullptr};
-            if (loop == Loop::batched) neighbour::detail::pairRowsBatched(law, rows, c);
-            else neighbour::detail::pairRowsOnePass(law, rows, c);
+            if (loop == Loop::batched) pairloop::detail::pairRowsBatched(law, rows, c);
+            else pairloop::reference::pairRowsOnePass(law, rows, c);
         }
         oracle.evaluate(oracleGrains, box, dt);
         double const forceScale = oracleGrains.force.cwiseAbs().maxCoeff();
@@ -149,20 +160,35 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
         // -DDEM_NATIVE=ON, round it differently in the oracle's Eigen arithmetic).
         double springScale = 0.0;
         for (auto const& [key, o] : oracle.states) springScale = std::max(springScale, o.tangentialSpring.norm());
+        // A Mindlin spring's stiffness goes as sqrt(h), and h is |r_ij| (within 4 ulps with
+        // AVX-512's rsqrt-based root) less R_i + R_j, so a contact that has just formed carries
+        // that root's error, relative to its small h, into its spring: Mindlin springs agree to
+        // 1e-10 of the longest (1.4e-11 seen), the linear law's to 1e-12. A wrong factor or sign
+        // would differ by the spring itself.
+        double const springTolerance = std::is_same_v<decltype(law.normal), contact::HertzSpringDashpot> ? 1e-10 : 1e-12;
         std::size_t listedActive = 0;
         list.forEachPair([&](Index i, Index j, std::size_t k) {
             auto const& s = list.states()[k];
             auto const& o = oracle.states[{i, j}];
             EXPECT_EQ(s.contact, o.contact) << i << " " << j;
             EXPECT_EQ(s.bridge, o.bridge) << i << " " << j;
-            EXPECT_LE((s.tangentialSpring - o.tangentialSpring).norm(), 1e-12 * springScale);
+            EXPECT_LE((s.tangentialSpring - o.tangentialSpring).norm(), springTolerance * springScale);
             listedActive += s.active() ? 1 : 0;
             contacts += s.contact;
             if (s.contact != 0) {
                 // On the cap: |f_t| = mu f_n, i.e. the spring was reset; count those.
                 Eigen::Vector3d const d = box.minimumImage(loopGrains.position.col(i) - loopGrains.position.col(j));
                 double const h = loopGrains.radius[i] + loopGrains.radius[j] - d.norm();
-                sliding += law.tangential.stiffness * s.tangentialSpring.norm() > 0.9 * law.tangential.friction * 1e6 * h ? 1 : 0;
+                double springForce = 0.0, normalForce = 0.0;
+                if constexpr (std::is_same_v<decltype(law.normal), contact::HertzSpringDashpot>) {
+                    auto const pc = law.pairConstants(loopGrains.radius[i], loopGrains.radius[j]);  // k_H, its damping, then k_t's
+                    springForce = pc[2] * s.tangentialSpring.norm();  // the spring is the elastic force over 8 G* sqrt(R*)
+                    normalForce = pc[0] * h * std::sqrt(h);
+                } else {
+                    springForce = law.tangential.stiffness * s.tangentialSpring.norm();
+                    normalForce = law.normal.stiffness * h;
+                }
+                sliding += springForce > 0.9 * law.tangential.friction * normalForce ? 1 : 0;
             }
             if (s.bridge != 0 && s.contact == 0) ++bridgedApart;
         });
@@ -202,13 +228,18 @@ TEST(PairLoopOracle, WetLoopOnASparseSceneMatchesOnePairAtATime) {
 }
 TEST(PairLoopOracle, DryBatchedLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::DryContact>(false, 7, 3); }
 TEST(PairLoopOracle, WetLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<contact::WetContact>(true, 8, 3); }
+TEST(PairLoopOracle, HertzMindlinLoopMatchesOnePairAtATime) { compareWithOracle<contact::HertzMindlinContact>(true, 15); }
+TEST(PairLoopOracle, HertzMindlinLoopWithoutConstantsMatchesOnePairAtATime) {
+    compareWithOracle<contact::HertzMindlinContact>(false, 16, 1, Loop::batched);
+}
+TEST(PairLoopOracle, WetHertzMindlinLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<HertzMindlinWet>(true, 17, 3); }
 
 #ifdef DEM_PAIR_SCAN_AVX2
 // The AVX2 scan's compression (no compressing store there): for each of the 16 masks of 4 lanes,
 // the table's permutes bring the chosen lanes' doubles and 32-bit words to the front in order,
 // as the scan applies them.
 TEST(PairLoopOracle, AvxTwoScanCompressesTheChosenLanesInOrder) {
-    auto const& table = neighbour::detail::compressPermutes;
+    auto const& table = simd::compressPermutes;
     for (int m = 0; m < 16; ++m) {
         std::vector<int> chosen;
         for (int l = 0; l < 4; ++l) {

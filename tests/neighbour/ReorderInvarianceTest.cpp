@@ -4,7 +4,7 @@
 // contact history (springs, bridges) is carried from one ordering to the other by a rebuild.
 
 #include "dem/contact/Laws.hpp"
-#include "dem/neighbour/PairLoop.hpp"
+#include "dem/pairloop/PairLoop.hpp"
 #include "dem/neighbour/VerletList.hpp"
 
 #include <gtest/gtest.h>
@@ -126,7 +126,7 @@ std::vector<Index> shuffled(Index n, std::mt19937& rng) {
 
 void evaluate(contact::WetContact const& law, VerletList& list, ParticleArrays& p, Box const& box) {
     p.clearForces();
-    neighbour::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, dt);
+    pairloop::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, dt);
 }
 
 /// Forces and torques per grain id agree to 1e-12 of the largest.

@@ -4,7 +4,7 @@
 // grain sort (VerletList::sortAndBuild) keeps every grain's id, radius and state.
 
 #include "dem/contact/Laws.hpp"
-#include "dem/neighbour/PairLoop.hpp"
+#include "dem/pairloop/PairLoop.hpp"
 #include "dem/neighbour/VerletList.hpp"
 
 #include "LatticeScene.hpp"
@@ -48,7 +48,7 @@ Result evaluate(int threads, int evaluations) {
     EXPECT_EQ(list.threadCount(), threads);
     for (int e = 0; e < evaluations; ++e) {
         p.clearForces();
-        neighbour::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, 1.2e-7);
+        pairloop::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, 1.2e-7);
     }
     return {p.force, p.torque, list.states()};
 }
@@ -90,7 +90,7 @@ void trailingPassGetsFinalGrains(Law const& law, int threads) {
     }
     auto const startStates = list.states();
     p.clearForces();
-    neighbour::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, 1.2e-7);
+    pairloop::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, 1.2e-7);
     Result const plain{p.force, p.torque, list.states()};
 
     list.states() = startStates;
@@ -102,7 +102,7 @@ void trailingPassGetsFinalGrains(Law const& law, int threads) {
     Eigen::Matrix3Xd forceAtHandOver = Eigen::Matrix3Xd::Zero(3, n), torqueAtHandOver = Eigen::Matrix3Xd::Zero(3, n);
     double const nan = std::numeric_limits<double>::quiet_NaN();
     int calls = 0;
-    auto pass = neighbour::trailingPass([&](int slot, Index begin, Index end) {
+    auto pass = pairloop::trailingPass([&](int slot, Index begin, Index end) {
 #pragma omp atomic
         ++calls;
         for (Index g = begin; g < end; ++g) {
@@ -116,7 +116,7 @@ void trailingPassGetsFinalGrains(Law const& law, int threads) {
             w.col(g).setConstant(nan);
         }
     });
-    neighbour::computePairForces(law, list, q, box, v, w, 1.2e-7, nullptr, nullptr, pass);
+    pairloop::computePairForces(law, list, q, box, v, w, 1.2e-7, nullptr, nullptr, pass);
     EXPECT_GT(calls, threads);  // handed on in runs as the loop goes, not all at the end
     for (Index g = 0; g < n; ++g) {
         ASSERT_EQ(handed[static_cast<std::size_t>(g)], 1) << "grain " << g;
@@ -159,9 +159,9 @@ TEST(ThreadedPairLoop, SortInSpaceKeepsEveryGrainAndItsPairs) {
     neighbour::VerletList list(law.reach(), 0.05e-3);
     list.build(p, box);
     p.clearForces();
-    neighbour::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, 1.2e-7);
+    pairloop::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, 1.2e-7);
     ParticleArrays const before = p;
-    auto const active = neighbour::activePairs(list, p, nullptr).size();
+    auto const active = pairloop::activePairs(list, p, nullptr).size();
     std::vector<Index> order;
     list.sortAndBuild(p, box, order);
     ASSERT_EQ(static_cast<Index>(order.size()), p.size());
@@ -170,7 +170,7 @@ TEST(ThreadedPairLoop, SortInSpaceKeepsEveryGrainAndItsPairs) {
         EXPECT_EQ(p.position.col(k), before.position.col(order[static_cast<std::size_t>(k)]));
         EXPECT_EQ(p.radius[k], before.radius[order[static_cast<std::size_t>(k)]]);
     }
-    EXPECT_EQ(neighbour::activePairs(list, p, nullptr).size(), active);
+    EXPECT_EQ(pairloop::activePairs(list, p, nullptr).size(), active);
     // Sorting again changes nothing: the order is a function of the positions and ids.
     std::vector<Index> again;
     list.sortAndBuild(p, box, again);

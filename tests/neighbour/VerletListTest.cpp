@@ -3,7 +3,7 @@
 // grain id across rebuilds, reordering and restarts (docs/physics.md 7.3 items 4-5).
 
 #include "dem/contact/Laws.hpp"
-#include "dem/neighbour/PairLoop.hpp"
+#include "dem/pairloop/PairLoop.hpp"
 #include "dem/neighbour/VerletList.hpp"
 
 #include <gtest/gtest.h>
@@ -408,7 +408,7 @@ TEST(VerletList, SeededHistoryFollowsTheIdsOfEachContact) {
     expectStates(list, p, pairs, "after seeding");
 
     // Round trip through activePairs (what a write step puts in contacts.vtp) into a reordered copy.
-    ContactArrays const written = neighbour::activePairs(list, p, nullptr);
+    ContactArrays const written = pairloop::activePairs(list, p, nullptr);
     EXPECT_EQ(written.size(), static_cast<Index>(pairs.size()));
     std::vector<Index> order(static_cast<std::size_t>(p.size()));
     std::iota(order.rbegin(), order.rend(), Index{0});  // reversed: every pair changes orientation
@@ -445,7 +445,7 @@ TEST(PairLoop, BridgeStateThroughTheListedPair) {
         p.position.col(0).setZero();
         p.position.col(1) << 2 * smallRadius + gap, 0, 0;
         p.clearForces();
-        return neighbour::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, 1.2e-7);
+        return pairloop::computePairForces(law, list, p, box, p.velocity, p.angularVelocity, 1.2e-7);
     };
     place(0.5 * dRupt);
     EXPECT_EQ(p.force.norm(), 0.0) << "no bridge without a prior contact";

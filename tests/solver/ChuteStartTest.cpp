@@ -277,7 +277,7 @@ TEST(ChuteStart, ADryRunFromAWetHistoryKeepsItsSpringsAndNoBridges) {
     solver::Scene scene = chuteScene(24u);
     solver::TimeLoop<contact::WetContact> wet(paperLaw<contact::WetContact>(), control, scene);
     wet.advanceSteps(control.endStep);
-    scene.history = neighbour::activePairs(wet.neighbours(), scene.particles, nullptr);
+    scene.history = pairloop::activePairs(wet.neighbours(), scene.particles, nullptr);
     std::size_t const contacts = wet.neighbours().contactCount();
     ASSERT_GT(wet.neighbours().bridgeCount(), contacts / 2);
     scene.hasForces = false;

@@ -1,5 +1,7 @@
 #include "dem/app/CaseSettings.hpp"
 
+#include "dem/app/ContactLawSelection.hpp"
+
 #include "dem/caseio/InputError.hpp"
 
 #include <cmath>
@@ -20,17 +22,58 @@ double CapillaryProperties::ruptureDistance() const {
     return (1.0 + 0.5 * contactAngle) * std::cbrt(bridgeVolume);
 }
 
+double GranularProperties::stiffnessAt(double radius) const {
+    if (!hertz()) return normalStiffness;
+    auto const law = contact::HertzSpringDashpot::of(youngModulus, poissonRatio, restitution, density);
+    return law.tangentStiffness(radius, radius, 0.01 * radius);
+}
+
+double GranularProperties::dampingAt(double radius) const {
+    if (!hertz()) return normalDamping;
+    auto const law = contact::HertzSpringDashpot::of(youngModulus, poissonRatio, restitution, density);
+    return law.constants(radius, radius)[1] * std::sqrt(std::sqrt(0.01 * radius));
+}
+
 GranularProperties readGranularProperties(caseio::CaseDirectory const& run, std::ostream& log) {
     Dictionary const d = run.constantDict("granularProperties");
     GranularProperties g;
     g.density = d.scalar("rho", Range::positive());
-    g.normalStiffness = d.scalar("kn", Range::positive());
-    g.tangentialStiffness = d.scalar("kt", Range::nonNegative());
-    g.normalDamping = d.scalar("gammaN", Range::nonNegative());
-    g.tangentialDamping = d.scalar("gammaT", Range::nonNegative());
+    g.normalModel = d.choiceOr("normalModel", "linear", registeredNames(normalModels));
+    g.tangentialModel = d.choiceOr("tangentialModel", "linear", registeredNames(tangentialModels));
+    if (g.tangentialModel == "mindlin" && !g.hertz()) {
+        throw d.errorAt("tangentialModel", "'tangentialModel mindlin' needs 'normalModel hertz' (its stiffness 8 G* sqrt(R* h) is that "
+                                           "of a Hertz contact); valid with normalModel linear: linear");
+    }
     g.friction = d.scalar("mu", Range::nonNegative());
-    if (g.tangentialStiffness == 0.0 && g.friction > 0.0 && g.tangentialDamping == 0.0) {
-        throw d.errorAt("kt", "'kt' and 'gammaT' are both 0 with mu > 0: the tangential force would vanish; set mu 0 for frictionless grains");
+    // The keywords of the parts not in force are read if given (a typo is still an error) and named as ignored.
+    std::string ignored;
+    auto const unused = [&](char const* key) {
+        if (d.found(key)) ignored += (ignored.empty() ? "" : ", ") + std::string(key);
+    };
+    if (g.hertz()) {
+        g.youngModulus = d.scalar("youngModulus", Range::positive());
+        g.poissonRatio = d.scalar("poissonRatio", Range::closedOpen(0.0, 0.5));
+        g.restitution = d.scalar("restitution", Range::openClosed(0.0, 1.0));
+        for (char const* key : {"kn", "gammaN"}) unused(key);
+    } else {
+        g.normalStiffness = d.scalar("kn", Range::positive());
+        g.normalDamping = d.scalar("gammaN", Range::nonNegative());
+        for (char const* key : {"youngModulus", "poissonRatio", "restitution"}) {
+            if (g.tangentialModel != "mindlin") unused(key);
+        }
+    }
+    if (g.tangentialModel == "linear") {
+        g.tangentialStiffness = d.scalar("kt", Range::nonNegative());
+        g.tangentialDamping = d.scalar("gammaT", Range::nonNegative());
+        if (g.tangentialStiffness == 0.0 && g.friction > 0.0 && g.tangentialDamping == 0.0) {
+            throw d.errorAt("kt", "'kt' and 'gammaT' are both 0 with mu > 0: the tangential force would vanish; set mu 0 for frictionless grains");
+        }
+    } else {
+        for (char const* key : {"kt", "gammaT"}) unused(key);
+    }
+    if (!ignored.empty()) {
+        log << d.name() << ": normalModel " << g.normalModel << ", tangentialModel " << g.tangentialModel << ": ignoring " << ignored
+            << "\n";
     }
     d.warnUnknown(log);
     return g;
@@ -39,7 +82,7 @@ GranularProperties readGranularProperties(caseio::CaseDirectory const& run, std:
 CapillaryProperties readCapillaryProperties(caseio::CaseDirectory const& run, double meanDiameter, std::ostream& log) {
     Dictionary const d = run.constantDict("capillaryProperties");
     CapillaryProperties c;
-    c.model = d.choice("model", {"none", "richefeu"});
+    c.model = d.choice("model", registeredNames(capillaryModels));
     if (!c.wet()) {
         // A dry scene keeps the wet keywords of the case it was copied from (switching `model`
         // back makes it wet again), but says that they do nothing.
@@ -77,7 +120,11 @@ CapillaryProperties readCapillaryProperties(caseio::CaseDirectory const& run, do
     }
     c.viscosity = d.scalarOr("viscosity", 0.0, Range::nonNegative());
     c.roughness = d.scalarOr("roughness", 1e-3 * meanDiameter, Range::positive());
-    c.lambdaFactor = d.scalarOr("lambdaFactor", 0.9, Range::positive());
+    if (c.model == "richefeu") {
+        c.lambdaFactor = d.scalarOr("lambdaFactor", 0.9, Range::positive());
+    } else if (d.found("lambdaFactor")) {
+        log << d.name() << ": model " << c.model << ": ignoring lambdaFactor (the decay length of model richefeu)\n";
+    }
     d.warnUnknown(log);
     return c;
 }

@@ -190,6 +190,14 @@ void checkInitialOverlaps(ParticleArrays const& p, Box const& box, double limit,
 /// not a finite positive number, or that would cross more than the smallest radius in one step
 /// (it would pass through grains before any contact could be seen; the run's own speed check,
 /// maxStepTravel, is far stricter), is bad input of the time folder.
+/// The overlap (of the smaller radius) at which a Hertz contact balances the capillary pull of two
+/// touching grains, the largest on the smallest: kappa sqrt(R_i R_j) = k_H h^(3/2).
+double heldOverlapHertz(GranularProperties const& granular, double kappa, double largest, double smallest) {
+    auto const law = contact::HertzSpringDashpot::of(granular.youngModulus, granular.poissonRatio, granular.restitution, granular.density);
+    double const pull = kappa * std::sqrt(largest * smallest);
+    return std::pow(pull / law.constants(largest, smallest)[0], 2.0 / 3.0) / smallest;
+}
+
 void checkInitialState(ParticleArrays const& p, ControlSettings const& control, GranularProperties const& granular,
                        std::string const& folder) {
     double const minRadius = p.radius.minCoeff();
@@ -293,13 +301,17 @@ FlowStart prepareStart(caseio::CaseDirectory const& run, caseio::CaseDirectory c
     // kappa sqrt(R_i R_j) / (kn R_j), worst for the largest on the smallest): a cohesion that
     // would hold them beyond maxOverlap fails the run at the first bridged contact.
     if (capillary.wet()) {
-        double const held = capillary.kappa / granular.normalStiffness * std::sqrt(p.radius.maxCoeff() / p.radius.minCoeff());
+        double const held = granular.hertz()
+                                ? heldOverlapHertz(granular, capillary.kappa, p.radius.maxCoeff(), p.radius.minCoeff())
+                                : capillary.kappa / granular.normalStiffness * std::sqrt(p.radius.maxCoeff() / p.radius.minCoeff());
         if (held > control.maxOverlap) {
             std::ostringstream s;
             s.precision(3);
             s << "constant/capillaryProperties: the capillary pull (kappa " << capillary.kappa
-              << " N/m) holds touching grains at an overlap of " << held << " of the smaller radius against kn "
-              << granular.normalStiffness << " N/m (constant/granularProperties), beyond maxOverlap " << control.maxOverlap
+              << " N/m) holds touching grains at an overlap of " << held << " of the smaller radius against "
+              << (granular.hertz() ? "the Hertz contact of youngModulus " + std::to_string(granular.youngModulus) + " Pa"
+                                   : "kn " + std::to_string(granular.normalStiffness) + " N/m")
+              << " (constant/granularProperties), beyond maxOverlap " << control.maxOverlap
               << " (system/controlDict): lower the cohesion or stiffen the contacts";
             throw InputError(s.str());
         }
@@ -365,18 +377,21 @@ FlowStart prepareStart(caseio::CaseDirectory const& run, caseio::CaseDirectory c
         << " m, period (" << box.periodX << " " << box.periodY << ") m, gravity " << gravity.magnitude << " m/s^2 at "
         << gravity.inclination << " deg\n";
     if (capillary.wet()) {
-        log << "Liquid bridges (richefeu): kappa = " << capillary.kappa << " N/m, V_b = " << capillary.bridgeVolume
+        log << "Liquid bridges (" << capillary.model << "): kappa = " << capillary.kappa << " N/m, V_b = " << capillary.bridgeVolume
             << " m^3, d_rupt = " << capillary.ruptureDistance() << " m, eta = " << capillary.viscosity
             << " Pa s, delta_0 = " << capillary.roughness << " m"
             << (capillary.viscosity == 0.0 ? " (viscous force off)" : "") << "\n";
     } else {
         log << "Dry contacts (model none): the kernel has no capillary code\n";
     }
+    log << "Contact law: normalModel " << granular.normalModel << ", tangentialModel " << granular.tangentialModel
+        << ", capillary model " << capillary.model << (capillary.wet() && capillary.viscosity > 0.0 ? " with its viscous force" : "")
+        << "\n";
     log << "Damping velocity: "
         << (control.dampingVelocity == integrate::DampingVelocity::predicted ? "predicted (v_{n+1/2} + dt/2 F_n/m)"
                                                                              : "lagged (v_{n+1/2})")
         << "; Verlet skin " << rc.skin << " m\n";
-    reportStability(p, granular, capillary, dt, log);
+    reportStability(p, granular, capillary, dt, log, 0.5, control.maxOverlap);
 #ifdef _OPENMP
     // `threads N` fixes the team: more threads than cores wait at every step's barriers for those
     // off a core (two 2-thread runs on two cores went 8x slower, docs/user/parallel.md).

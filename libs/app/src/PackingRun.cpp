@@ -63,7 +63,7 @@ double physicalMemoryBytes() {
     return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
 }
 
-PackingSettings readPackingSettings(caseio::CaseDirectory const& run, double normalStiffness, std::ostream& log) {
+PackingSettings readPackingSettings(caseio::CaseDirectory const& run, GranularProperties const& granular, std::ostream& log) {
     Dictionary const d = run.systemDict("packGeneratorDict");
     PackingSettings s;
     s.grains = d.integer("nGrains", Range::closed(1, 5e7));
@@ -78,7 +78,7 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, double nor
     // Stage 1 compacts at a stress whose overlaps are about 1e-3 d_min (P d_min / k_n = 1e-3), where
     // the grains rearrange sqrt(compactionStress / confiningStress) times faster; stage 2 unloads to
     // confiningStress (docs/performance-log.md, "Sample preparation": the packing fraction this gives against a direct compaction).
-    s.compactionStress = d.scalarOr("compactionStress", std::max(s.confiningStress, 1e-3 * normalStiffness / s.dMin),
+    s.compactionStress = d.scalarOr("compactionStress", std::max(s.confiningStress, 1e-3 * granular.stiffnessAt(0.5 * s.dMin) / s.dMin),
                                     Range::positive());
     if (s.compactionStress < s.confiningStress) {
         throw d.errorAt("compactionStress", "'compactionStress' must be >= 'confiningStress' (the packing is unloaded to it)");
@@ -122,15 +122,14 @@ PackingSettings readPackingSettings(caseio::CaseDirectory const& run, double nor
 }  // namespace
 
 void checkPackGeneratorDict(caseio::CaseDirectory const& run, std::ostream& log) {
-    double const kn = run.hasConstantDict("granularProperties") ? readGranularProperties(run, log).normalStiffness
-                                                                 : GranularProperties{}.normalStiffness;
-    (void)readPackingSettings(run, kn, log);
+    GranularProperties const g = run.hasConstantDict("granularProperties") ? readGranularProperties(run, log) : GranularProperties{};
+    (void)readPackingSettings(run, g, log);
 }
 
 int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::ostream& err, PackingOptions const& options) {
     auto const wallStart = std::chrono::steady_clock::now();
     GranularProperties granular = readGranularProperties(run, log);
-    PackingSettings const s = readPackingSettings(run, granular.normalStiffness, log);
+    PackingSettings const s = readPackingSettings(run, granular, log);
     fs::path const target = run.constantDir() / "packing";
     caseio::requireWritablePlace(run.root(), target / "particles.vtp");
     if (fs::exists(target / "particles.vtp") && !options.overwrite) {
@@ -191,8 +190,8 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     walls.upper = boxUpper;
     // A jammed geometric start is already dense: the walls go straight to their stiffness regime.
     if (geometric.jammed) walls.holding = {true, true, true};
-    walls.stiffness = granular.normalStiffness;
-    walls.damping = granular.normalDamping;
+    walls.stiffness = granular.stiffnessAt(0.5 * s.dMin);
+    walls.damping = granular.dampingAt(0.5 * s.dMin);
     walls.targetStress = s.compactionStress;
     walls.maxSpeed = s.wallSpeed;
     walls.responseTime = s.responseTime;
@@ -212,7 +211,6 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     rc.limitsAreKeywords = false;
 
     granular.friction = s.compactionFriction;  // the friction used while compacting
-    CapillaryProperties const dry;              // compaction is dry (no gravity, no bridges)
     bool converged = false;
     double simulated = 0.0;
     Index steps = 0;
@@ -223,7 +221,7 @@ int runPackGenerator(caseio::CaseDirectory const& run, std::ostream& log, std::o
     setup::CompactionStages stages({s.compactionStress, s.confiningStress, s.stressTolerance, s.kineticEnergyThreshold});
     solver::Scene* const scenePtr = &scene;
     try {
-        withContactLaw(granular, dry, [&](auto const& law) {
+        withDryContactLaw(granular, [&](auto const& law) {
             using Law = std::decay_t<decltype(law)>;
             solver::TimeLoop<Law, boundary::ServoWalls> loop(law, rc, *scenePtr, walls);
             loop.sortGrainsInSpace(true);  // cache locality: the packing keeps its ids, not its order

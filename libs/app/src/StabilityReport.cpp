@@ -1,6 +1,8 @@
 #include "dem/app/StabilityReport.hpp"
 
 #include "dem/contact/CollisionTime.hpp"
+#include "dem/contact/normal/HertzSpringDashpot.hpp"
+#include "dem/contact/tangential/MindlinSpringDashpot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +25,7 @@ std::string format(char const* fmt, double a, double b = 0.0) {
 }  // namespace
 
 StabilityReport reportStability(ParticleArrays const& p, GranularProperties const& g, CapillaryProperties const& c,
-                                double dt, std::ostream& log, double safeFraction) {
+                                double dt, std::ostream& log, double safeFraction, double maxOverlap) {
     StabilityReport report;
     // The extreme grains: the lightest and heaviest mobile ones, and whether fixed ones exist.
     Index small = -1, large = -1, fixedGrain = -1;
@@ -64,14 +66,42 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
     std::snprintf(line, sizeof line, "  %-34s %10s %8s %8s %10s %10s %10s %10s %10s %8s\n", "pair", "t_c [s]", "e", "dt/t_c",
                   "spring", "normal", "dashpot", "tangent", "lubric.", "worst");
     log << line;
+    contact::HertzSpringDashpot const hertz =
+        g.hertz() ? contact::HertzSpringDashpot::of(g.youngModulus, g.poissonRatio, g.restitution, g.density) : contact::HertzSpringDashpot{};
+    contact::MindlinSpringDashpot const mindlin = contact::MindlinSpringDashpot::of(g.youngModulus, g.poissonRatio,
+                                                                                   hertz.dampingRatio, g.friction, g.density);
+    if (g.hertz()) {
+        log << "Hertz contacts (E = " << g.youngModulus << " Pa, nu = " << g.poissonRatio << ", e = " << g.restitution
+            << ", damping ratio " << hertz.dampingRatio << "), tangential " << g.tangentialModel
+            << ": limits at the largest accepted overlap, " << maxOverlap << " of the smaller radius\n";
+    }
     for (auto const& cand : candidates) {
-        auto const collision = contact::LinearCollision::of(g.normalStiffness, g.normalDamping, cand.mass);
+        // A Hertz pair as the linear spring-dashpot of its stiffness and damping at the largest
+        // accepted overlap h (the stiffest it gets); its collision time at the speed that reaches h.
+        double kn = g.normalStiffness, gammaN = g.normalDamping, kt = g.tangentialStiffness, gammaT = g.tangentialDamping;
+        auto collision = contact::LinearCollision::of(kn, gammaN, cand.mass);
+        if (g.hertz()) {
+            double const h = maxOverlap * std::min(cand.radiusI, cand.radiusJ);
+            auto const constants = hertz.constants(cand.radiusI, cand.radiusJ);
+            kn = hertz.tangentStiffness(cand.radiusI, cand.radiusJ, h);
+            gammaN = constants[1] * std::sqrt(std::sqrt(h));
+            if (g.tangentialModel == "mindlin") {
+                auto const t = mindlin.constants(cand.radiusI, cand.radiusJ);
+                kt = t[0] * std::sqrt(h);
+                gammaT = t[2] * std::sqrt(std::sqrt(h));
+            }
+            // The undamped collision reaching h: m* v^2 / 2 = (2/5) k_H h^(5/2); t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5).
+            double const speed = std::sqrt(0.8 * constants[0] * std::pow(h, 2.5) / cand.mass);
+            double const reduced = contact::HertzSpringDashpot::reducedRadius(cand.radiusI, cand.radiusJ);
+            collision.contactTimeClamped =
+                2.868 * std::pow(cand.mass * cand.mass / (reduced * hertz.effectiveModulus * hertz.effectiveModulus * speed), 0.2);
+            collision.restitutionClamped = g.restitution;
+        }
         double lubrication = 0.0;
         if (c.wet() && c.viscosity > 0.0) {
             lubrication = 1.5 * std::numbers::pi * cand.radiusI * cand.radiusJ * c.viscosity / c.roughness;
         }
-        auto const limits = contact::StabilityLimits::of(g.normalStiffness, g.normalDamping, g.tangentialStiffness,
-                                                         g.tangentialDamping, cand.mass, lubrication);
+        auto const limits = contact::StabilityLimits::of(kn, gammaN, kt, gammaT, cand.mass, lubrication);
         double const limitValues[5] = {limits.undampedSpring, limits.dampedNormal, limits.normalDashpot, limits.tangential,
                                        limits.lubrication};
         char const* limitNames[5] = {"undamped spring 2/omega0", "damped normal spring-dashpot", "normal dashpot 2m/gammaN",

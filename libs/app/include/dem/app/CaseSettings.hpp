@@ -13,19 +13,31 @@
 
 namespace dem::app {
 
-/// constant/granularProperties: the symbols of the paper's Table 1.
+/// constant/granularProperties: the symbols of the paper's Table 1, and the elastic constants of
+/// a Hertz-Mindlin contact.
 struct GranularProperties {
     double density = 2600.0;          ///< rho [kg/m^3]
-    double normalStiffness = 1e6;     ///< kn [N/m]
-    double tangentialStiffness = 8e5; ///< kt [N/m]
-    double normalDamping = 0.5;       ///< gammaN [N s/m]
-    double tangentialDamping = 0.5;   ///< gammaT [N s/m]
+    std::string normalModel = "linear";      ///< linear | hertz (ContactLawSelection.hpp)
+    std::string tangentialModel = "linear";  ///< linear | mindlin
+    double normalStiffness = 1e6;     ///< kn [N/m] (linear)
+    double tangentialStiffness = 8e5; ///< kt [N/m] (linear)
+    double normalDamping = 0.5;       ///< gammaN [N s/m] (linear)
+    double tangentialDamping = 0.5;   ///< gammaT [N s/m] (linear)
     double friction = 0.4;            ///< mu
+    double youngModulus = 0.0;        ///< E [Pa] (hertz)
+    double poissonRatio = 0.0;        ///< nu (hertz)
+    double restitution = 1.0;         ///< e of a head-on collision (hertz)
+    bool hertz() const { return normalModel == "hertz"; }
+    /// The normal stiffness [N/m] and damping [N s/m] of two grains of radius R: kn and gammaN,
+    /// or a Hertz contact's at an overlap of 1 % of R (for what needs one number: packGenerator's
+    /// walls and compaction stress, the check of the capillary pull's overlap).
+    double stiffnessAt(double radius) const;
+    double dampingAt(double radius) const;
 };
 
 /// constant/capillaryProperties (paper eqs. 3-6; defaults of docs/physics.md "Decisions").
 struct CapillaryProperties {
-    std::string model = "none";  ///< none | richefeu
+    std::string model = "none";  ///< none, or a registered capillary model (ContactLawSelection.hpp)
     double kappa = 0.0;          ///< [N/m]: sigma_c <d>, or 2 pi gamma_s cos(theta)
     double contactAngle = 0.0;   ///< theta [rad]
     double bridgeVolume = 0.0;   ///< V_b [m^3]

@@ -1,42 +1,117 @@
 #pragma once
 /// \file ContactLawSelection.hpp
-/// The one switch point from the case's dictionaries to a compiled contact law (Laws.hpp): the
-/// callable is instantiated once per law, so the pair loop has no run-time branching on the model.
-///   model none;                     -> DryContact        (no capillary code at all)
-///   model richefeu; viscosity 0;    -> CapillaryContact  (no viscous code)
-///   model richefeu; viscosity > 0;  -> WetContact
+/// The registry of contact laws: every part a case can select, by the name it has in the case's
+/// dictionaries, and its type. It is the only list: the readers of constant/granularProperties
+/// and constant/capillaryProperties take their valid names from it, and withContactLaw composes
+/// the law the case names from it, so that the pair loop is instantiated once per law and has no
+/// run-time branching on the model (docs/developer/adding-a-law.md).
+///   normalModel     linear | hertz          (constant/granularProperties)
+///   tangentialModel linear | mindlin        (mindlin with hertz only)
+///   model           none | richefeu         (constant/capillaryProperties; viscosity 0: no viscous part)
 
 #include "dem/app/CaseSettings.hpp"
 #include "dem/contact/Laws.hpp"
 
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace dem::app {
 
-inline contact::LinearSpringDashpot normalPart(GranularProperties const& g) {
+/// A registered part: the name a case gives it, and its type.
+template <class Part>
+struct Registered {
+    using type = Part;
+    std::string_view name;
+};
+
+inline constexpr std::tuple normalModels{Registered<contact::LinearSpringDashpot>{"linear"},
+                                         Registered<contact::HertzSpringDashpot>{"hertz"}};
+inline constexpr std::tuple tangentialModels{Registered<contact::CoulombSpringDashpot>{"linear"},
+                                             Registered<contact::MindlinSpringDashpot>{"mindlin"}};
+inline constexpr std::tuple capillaryModels{Registered<contact::NoCohesion>{"none"}, Registered<contact::RichefeuCapillary>{"richefeu"}};
+
+/// The names of a registry's parts, in order (a reader's valid choices).
+template <class... Parts>
+std::vector<std::string> registeredNames(std::tuple<Registered<Parts>...> const& models) {
+    return std::apply([](auto const&... m) { return std::vector<std::string>{std::string(m.name)...}; }, models);
+}
+
+/// Whether a normal and a tangential part go together: Mindlin's stiffness is that of a Hertz
+/// contact.
+template <class Normal, class Tangential>
+constexpr bool compatibleParts() {
+    return !std::is_same_v<Tangential, contact::MindlinSpringDashpot> || std::is_same_v<Normal, contact::HertzSpringDashpot>;
+}
+
+/// Each part built from the case's settings.
+inline contact::LinearSpringDashpot makePart(std::type_identity<contact::LinearSpringDashpot>, GranularProperties const& g) {
     return {g.normalStiffness, g.normalDamping};
 }
-
-inline contact::CoulombSpringDashpot tangentialPart(GranularProperties const& g) {
+inline contact::HertzSpringDashpot makePart(std::type_identity<contact::HertzSpringDashpot>, GranularProperties const& g) {
+    return contact::HertzSpringDashpot::of(g.youngModulus, g.poissonRatio, g.restitution, g.density);
+}
+inline contact::CoulombSpringDashpot makePart(std::type_identity<contact::CoulombSpringDashpot>, GranularProperties const& g) {
     return {g.tangentialStiffness, g.tangentialDamping, g.friction};
 }
+inline contact::MindlinSpringDashpot makePart(std::type_identity<contact::MindlinSpringDashpot>, GranularProperties const& g) {
+    return contact::MindlinSpringDashpot::of(g.youngModulus, g.poissonRatio, contact::HertzSpringDashpot::dampingRatioFor(g.restitution),
+                                            g.friction, g.density);
+}
 
-inline contact::RichefeuCapillary cohesionPart(CapillaryProperties const& c) {
+/// Calls f(part) with the registered part named `name` (one of `models`, which the reader checked).
+template <class Models, class F>
+void withRegistered(Models const& models, std::string_view name, F&& f) {
+    std::apply([&](auto const&... m) { (((m.name == name) ? (f(std::type_identity<typename std::decay_t<decltype(m)>::type>{}), 0) : 0), ...); },
+               models);
+}
+
+/// Each cohesion part built from the case's settings.
+inline contact::RichefeuCapillary makeCohesion(std::type_identity<contact::RichefeuCapillary>, CapillaryProperties const& c) {
     return {c.kappa, c.bridgeVolume, c.lambdaFactor, c.ruptureDistance()};
 }
 
+/// Calls f(normal, tangential) with the elastic parts the case's settings name.
 template <class F>
-decltype(auto) withContactLaw(GranularProperties const& g, CapillaryProperties const& c, F&& f) {
-    if (!c.wet()) {
-        contact::DryContact law{normalPart(g), tangentialPart(g), {}, {}};
-        return std::forward<F>(f)(law);
-    }
-    if (c.viscosity == 0.0) {
-        contact::CapillaryContact law{normalPart(g), tangentialPart(g), cohesionPart(c), {}};
-        return std::forward<F>(f)(law);
-    }
-    contact::WetContact law{normalPart(g), tangentialPart(g), cohesionPart(c), {c.viscosity, c.roughness}};
-    return std::forward<F>(f)(law);
+void withElasticParts(GranularProperties const& g, F&& f) {
+    withRegistered(normalModels, g.normalModel, [&](auto normalType) {
+        using Normal = typename decltype(normalType)::type;
+        withRegistered(tangentialModels, g.tangentialModel, [&](auto tangentialType) {
+            using Tangential = typename decltype(tangentialType)::type;
+            if constexpr (compatibleParts<Normal, Tangential>()) f(makePart(normalType, g), makePart(tangentialType, g));
+        });
+    });
+}
+
+/// Calls f(law) with the dry contact law the case's granularProperties name (packGenerator's
+/// compaction, which runs dry whatever the liquid).
+template <class F>
+void withDryContactLaw(GranularProperties const& g, F&& f) {
+    withElasticParts(g, [&]<class Normal, class Tangential>(Normal const& normal, Tangential const& tangential) {
+        f(contact::ContactLaw<Normal, Tangential>{normal, tangential, {}, {}});
+    });
+}
+
+/// Calls f(law) with the contact law the case's settings name: its elastic parts, and its
+/// liquid bridge with (viscosity > 0) or without its viscous force.
+template <class F>
+void withContactLaw(GranularProperties const& g, CapillaryProperties const& c, F&& f) {
+    withElasticParts(g, [&]<class Normal, class Tangential>(Normal const& normal, Tangential const& tangential) {
+        withRegistered(capillaryModels, c.model, [&](auto cohesionType) {
+            using Cohesion = typename decltype(cohesionType)::type;
+            if constexpr (std::is_same_v<Cohesion, contact::NoCohesion>) {
+                f(contact::ContactLaw<Normal, Tangential>{normal, tangential, {}, {}});
+            } else if (c.viscosity == 0.0) {
+                f(contact::ContactLaw<Normal, Tangential, Cohesion>{normal, tangential, makeCohesion(cohesionType, c), {}});
+            } else {
+                f(contact::ContactLaw<Normal, Tangential, Cohesion, contact::BridgeViscous>{
+                    normal, tangential, makeCohesion(cohesionType, c), {c.viscosity, c.roughness}});
+            }
+        });
+    });
 }
 
 }  // namespace dem::app

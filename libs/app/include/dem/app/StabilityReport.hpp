@@ -30,8 +30,11 @@ struct StabilityReport {
 };
 
 /// Analyse the extreme pairs of p (small-small, small-large, large-large, small on a fixed grain)
-/// and print the table to log. Rho must already be set in p.mass.
+/// and print the table to log. Rho must already be set in p.mass. A Hertz contact stiffens as it
+/// overlaps: its limits are taken at the largest overlap the run accepts, `maxOverlap` of the
+/// smaller radius (system/controlDict maxOverlap), its collision time at the impact speed that
+/// reaches that overlap.
 StabilityReport reportStability(ParticleArrays const& p, GranularProperties const& g, CapillaryProperties const& c,
-                                double dt, std::ostream& log, double safeFraction = 0.5);
+                                double dt, std::ostream& log, double safeFraction = 0.5, double maxOverlap = 0.05);
 
 }  // namespace dem::app

@@ -1,12 +1,15 @@
 #pragma once
 /// \file Laws.hpp
-/// The compiled contact laws: every combination a case can select (constant/capillaryProperties
-/// `model`, and `viscosity 0;`). One line per law; the solver's pair loop is instantiated once each.
+/// The contact law's parts, and the paper's laws by name (for tests and benchmarks). A case
+/// selects its law from the registry (libs/app ContactLawSelection.hpp), which composes any
+/// normal, tangential and cohesion parts that go together.
 
 #include "dem/contact/ContactLaw.hpp"
 #include "dem/contact/cohesion/RichefeuCapillary.hpp"
+#include "dem/contact/normal/HertzSpringDashpot.hpp"
 #include "dem/contact/normal/LinearSpringDashpot.hpp"
 #include "dem/contact/tangential/CoulombSpringDashpot.hpp"
+#include "dem/contact/tangential/MindlinSpringDashpot.hpp"
 #include "dem/contact/viscous/BridgeViscous.hpp"
 
 #include <type_traits>
@@ -19,6 +22,9 @@ using DryContact = ContactLaw<LinearSpringDashpot, CoulombSpringDashpot>;
 using CapillaryContact = ContactLaw<LinearSpringDashpot, CoulombSpringDashpot, RichefeuCapillary>;
 /// `model richefeu;`: the paper's wet contact (eqs. 2-6).
 using WetContact = ContactLaw<LinearSpringDashpot, CoulombSpringDashpot, RichefeuCapillary, BridgeViscous>;
+
+/// `normalModel hertz; tangentialModel mindlin;`: Hertz-Mindlin grains, dry.
+using HertzMindlinContact = ContactLaw<HertzSpringDashpot, MindlinSpringDashpot>;
 
 // A dry scene pays nothing for capillarity: its law has no bridge part at all.
 static_assert(!DryContact::hasCohesion && !DryContact::hasViscous);

@@ -16,19 +16,7 @@
 #include "dem/core/ContactArrays.hpp"
 #include "dem/core/ParticleArrays.hpp"
 #include "dem/neighbour/CellList.hpp"
-
-#if defined(__AVX512F__) && defined(__AVX512VL__)
-/// The batched pair loop's scan (PairLoop.hpp) takes 8 listed pairs at a time across rows
-/// (gathers, masks, compressed stores), and the list keeps each pair's row grain for it.
-#define DEM_PAIR_SCAN_AVX512 1
-#elif defined(__AVX2__) && defined(__FMA__)
-/// The same with AVX2: 4 listed pairs at a time (gathers, compression by table-driven permutes).
-#define DEM_PAIR_SCAN_AVX2 1
-#endif
-#if defined(DEM_PAIR_SCAN_AVX512) || defined(DEM_PAIR_SCAN_AVX2)
-/// Either scan across rows: the list keeps each listed pair's row grain (VerletList::rows).
-#define DEM_PAIR_SCAN_ROWS 1
-#endif
+#include "dem/simd/InstructionSet.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -10,7 +10,7 @@
 /// The loop knows no file format: frames, energy samples and progress go to callbacks.
 
 #include "dem/core/SampleMeans.hpp"
-#include "dem/neighbour/PairLoop.hpp"
+#include "dem/pairloop/PairLoop.hpp"
 #include "dem/neighbour/VerletList.hpp"
 #include "dem/solver/Domain.hpp"
 #include "dem/solver/RunControl.hpp"
@@ -136,7 +136,7 @@ private:
             auto const history = list_.states();
             p.clearForces();
             refreshPairConstants();
-            stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, p.velocity, p.angularVelocity, control_.deltaT,
+            stats_ = pairloop::computePairForces(law_, list_, p, scene_.box, p.velocity, p.angularVelocity, control_.deltaT,
                                                   nullptr, pairConstantsData());
             if constexpr (Walls::active) walls_.apply(p, p.velocity, control_.deltaT);
             list_.states() = history;
@@ -177,7 +177,7 @@ public:
     }
 
     /// One step: the named phases, with per-pair forces kept when `record` is given.
-    void advance(neighbour::PairForceRecord* record = nullptr) { advanceOne(record, true); }
+    void advance(pairloop::PairForceRecord* record = nullptr) { advanceOne(record, true); }
 
     /// `count` steps, the same bits as `count` calls of advance(): the end of each step but the
     /// last (gravity and the second half kick) goes into the first pass of the next, one pass
@@ -198,7 +198,7 @@ private:
     /// last step's gravity: the same bits) are done behind the pair loop as soon as its forces
     /// are final (computePairForces' trailing pass), while the grain is still in the cache,
     /// instead of in passes of their own over every grain.
-    void advanceOne(neighbour::PairForceRecord* record, bool finish) {
+    void advanceOne(pairloop::PairForceRecord* record, bool finish) {
         auto& p = scene_.particles;
         double const dt = control_.deltaT;
         // The step's end joins the next step's first pass behind the pair loop unless something
@@ -279,7 +279,7 @@ public:
         Index const firstStep = scene_.step;
         if (sampleAtStart && observers.energy) observers.energy(energySample());
         auto lastProgress = start;
-        neighbour::PairForceRecord record;
+        pairloop::PairForceRecord record;
         while (scene_.step < control_.endStep) {
             Index const next = scene_.step + 1;
             bool const writeNow = static_cast<bool>(observers.write) && (isWriteStep(next) || next == control_.endStep);
@@ -292,7 +292,7 @@ public:
                     checked([&] { checkState(); });  // never write a broken state,
                     checkEnergy();  // nor one that a runaway reached between two scheduled checks
                     if (domain_ != nullptr) domain_->addFixedGhostForces(scene_.particles, contactForce_, scene_.particles.torque);
-                    ContactArrays const contacts = neighbour::activePairs(list_, scene_.particles, &record);
+                    ContactArrays const contacts = pairloop::activePairs(list_, scene_.particles, &record);
                     observers.write(Frame{scene_.particles, contactForce_, contacts, scene_.box, time(), scene_.step,
                                           scene_.originTime, scene_.originStep});
                 });
@@ -491,7 +491,7 @@ private:
 
     /// The pair forces; with `trail`, each grain's end of the step and the next step's first pass
     /// behind the pair loop (the rebuild check's displacements with them, per block).
-    void computeForces(neighbour::PairForceRecord* record, bool trail = false) {
+    void computeForces(pairloop::PairForceRecord* record, bool trail = false) {
         auto& p = scene_.particles;
         // The accumulators were cleared and the dashpot velocities set by beginStep.
         refreshPairConstants();
@@ -499,35 +499,35 @@ private:
             double const* const r = startDisplacements();
             double const dt = control_.deltaT;
             Eigen::Vector3d const* const gravity = &scene_.gravity.acceleration;
-            auto next = neighbour::trailingPass([&, r, dt, gravity](int slot, Index begin, Index end) {
+            auto next = pairloop::trailingPass([&, r, dt, gravity](int slot, Index begin, Index end) {
                 double& largest = blockDisplacement_[static_cast<std::size_t>(slot)].squared;
                 largest = std::max(largest, integrator_.beginStep(p, dt, scene_.box, dampingVelocity_, dampingAngularVelocity_, begin,
                                                                   end, r, gravity));
             });
-            stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dashpotVelocity(), dashpotAngularVelocity(),
+            stats_ = pairloop::computePairForces(law_, list_, p, scene_.box, dashpotVelocity(), dashpotAngularVelocity(),
                                                   control_.deltaT, record, pairConstantsData(), next);
         } else {
-            stats_ = neighbour::computePairForces(law_, list_, p, scene_.box, dashpotVelocity(), dashpotAngularVelocity(),
+            stats_ = pairloop::computePairForces(law_, list_, p, scene_.box, dashpotVelocity(), dashpotAngularVelocity(),
                                                   control_.deltaT, record, pairConstantsData());
         }
         if constexpr (Walls::active) walls_.apply(p, dashpotVelocity(), control_.deltaT);
         if (record != nullptr) contactForce_ = p.force;  // what particles.vtp stores as `force`; gravity comes in endStep
     }
 
-    /// The law's per-pair constants (the bridge's pull and decay rate), computed once per list
-    /// build; a dry law has none and keeps no array.
+    /// The law's per-pair constants (a function of the radii, such as the bridge's pull and decay
+    /// rate), computed once per list build; a law without any keeps no array.
     void refreshPairConstants() {
-        if constexpr (Law::hasCohesion) {
+        if constexpr (Law::constantColumns > 0) {
             if (constantsBuild_ == list_.buildCount()) return;
             pairConstants_.resize(list_.pairCount());
             forEachBlock([&](Index, Index begin, Index end) {
-                neighbour::fillPairConstants(law_, list_, scene_.particles, pairConstants_, begin, end);
+                pairloop::fillPairConstants(law_, list_, scene_.particles, pairConstants_, begin, end);
             });
             constantsBuild_ = list_.buildCount();
         }
     }
     typename Law::PairConstants const* pairConstantsData() const {
-        if constexpr (Law::hasCohesion) return pairConstants_.data();
+        if constexpr (Law::constantColumns > 0) return pairConstants_.data();
         else return nullptr;
     }
 

@@ -1,9 +1,10 @@
 #pragma once
 /// \file RichefeuCapillary.hpp
 
-#include "dem/core/Lanes.hpp"
+#include "dem/simd/Lanes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace dem::contact {
@@ -37,25 +38,24 @@ struct RichefeuCapillary {
 
     /// What eq. 3 needs of a pair besides its gap, a function of the two radii only (symmetric in
     /// them, bit for bit): the pair loop computes it once per list build, so that a step pays no
-    /// square root or division for it.
-    struct Constants {
-        double pull = 0.0;          ///< kappa sqrt(R_i R_j) [N]
-        double inverseDecay = 0.0;  ///< 1 / lambda [1/m]
-    };
+    /// square root or division for it. Column 0: kappa sqrt(R_i R_j) [N]; column 1: 1 / lambda [1/m].
+    static constexpr int constantColumns = 2;
+    using Constants = std::array<double, constantColumns>;
     Constants constants(double radiusI, double radiusJ) const {
         return {kappa * std::sqrt(radiusI * radiusJ), 1.0 / decayLength(radiusI, radiusJ)};
     }
     /// The capillary force (<= 0, attractive) at gap g on a bridged pair (eq. 3).
     double operator()(double gap, Constants const& c) const {
-        if (gap <= 0.0) return -c.pull;  // in contact: no exponential to evaluate
-        return -c.pull * std::exp(-gap * c.inverseDecay);
+        if (gap <= 0.0) return -c[0];  // in contact: no exponential to evaluate
+        return -c[0] * std::exp(-gap * c[1]);
     }
     double operator()(double gap, double radiusI, double radiusJ) const { return (*this)(gap, constants(radiusI, radiusJ)); }
     /// The same on lanes of pairs (the batched pair loop): in contact exactly -kappa R, as
     /// operator(); apart, the exponential of all lanes at once (lanes::exp, within an ulp of
     /// std::exp: a call of std::exp per lane took 4 % of a wet step). Lanes all in contact (every
     /// lane of the loop's contact batch) skip the exponential.
-    lanes::Real operator()(lanes::Real gap, lanes::Real pull, lanes::Real inverseDecay) const {
+    lanes::Real operator()(lanes::Real gap, std::array<lanes::Real, constantColumns> const& c) const {
+        auto const [pull, inverseDecay] = c;
         auto const apart = gap > 0.0;
         if (!lanes::any(apart)) return -pull;
         return -pull * lanes::select(apart, lanes::exp(-gap * inverseDecay), lanes::broadcast(1.0));

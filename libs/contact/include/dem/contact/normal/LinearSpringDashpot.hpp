@@ -1,7 +1,7 @@
 #pragma once
 /// \file LinearSpringDashpot.hpp
 
-#include "dem/core/Lanes.hpp"
+#include "dem/simd/Lanes.hpp"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file CoulombSpringDashpot.hpp
 
-#include "dem/core/Lanes.hpp"
+#include "dem/simd/Lanes.hpp"
 
 #include <Eigen/Core>
 
@@ -31,14 +31,21 @@ struct CoulombSpringDashpot {
         cap(vx, vy, vz, contactForce, compliance(), sx, sy, sz, fx, fy, fz);
     }
 
+    /// The law's spring update of one step (ContactLaw): turn, stretched by v dt. `overlap` is
+    /// for laws whose spring grows with the contact (MindlinSpringDashpot).
+    template <class T>
+    static void advance(T nx, T ny, T nz, T vx, T vy, T vz, double dt, [[maybe_unused]] T overlap, T& sx, T& sy, T& sz) {
+        turn(nx, ny, nz, vx, vy, vz, dt, sx, sy, sz);
+    }
+
     /// 1 / k_t, or 0 for a pure dashpot (k_t = 0), which keeps no stretch [m/N].
     double compliance() const { return stiffness > 0.0 ? 1.0 / stiffness : 0.0; }
 
     /// The spring rotated into the current tangent plane, keeping its length (a zero spring, or
     /// one along n, is left at its projection: zero), then stretched by v dt: s in, the trial
     /// spring out.
-    template <class T>
-    static void turn(T nx, T ny, T nz, T vx, T vy, T vz, double dt, T& sx, T& sy, T& sz) {
+    template <class T, class Step>
+    static void turn(T nx, T ny, T nz, T vx, T vy, T vz, Step dt, T& sx, T& sy, T& sz) {
         T const length2 = sx * sx + sy * sy + sz * sz;
         T const along = sx * nx + sy * ny + sz * nz;
         T const px = sx - along * nx, py = sy - along * ny, pz = sz - along * nz;
@@ -54,6 +61,15 @@ struct CoulombSpringDashpot {
     /// cap; `compliance` is compliance(), which a loop over batches computes once.
     template <class T>
     void cap(T vx, T vy, T vz, T contactForce, double compliance, T& sx, T& sy, T& sz, T& fx, T& fy, T& fz) const {
+        capWith(stiffness, damping, compliance, friction, vx, vy, vz, contactForce, sx, sy, sz, fx, fy, fz);
+    }
+
+    /// The cap of a spring of stiffness k and damping gamma (numbers, or lanes of per-pair ones:
+    /// MindlinSpringDashpot's), compliance 1 / k: the trial force -k s - gamma v, capped at
+    /// mu f_contact, and on the cap the spring reset so that -k s - gamma v = f.
+    template <class T, class K>
+    static void capWith(K stiffness, K damping, K compliance, double friction, T vx, T vy, T vz, T contactForce, T& sx, T& sy,
+                        T& sz, T& fx, T& fy, T& fz) {
         T const one = T{} + 1.0;
         T const tx = -stiffness * sx - damping * vx;
         T const ty = -stiffness * sy - damping * vy;

@@ -1,7 +1,7 @@
 #pragma once
 /// \file BridgeViscous.hpp
 
-#include "dem/core/Lanes.hpp"
+#include "dem/simd/Lanes.hpp"
 
 #include <algorithm>
 #include <numbers>

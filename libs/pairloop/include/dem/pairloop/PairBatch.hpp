@@ -3,17 +3,19 @@
 /// Up to `capacity` interacting pairs side by side, one array per quantity (structure of
 /// arrays), for the batched pair loop: the loop gathers the pairs' geometry,
 /// kinematics and history into it, the law evaluates them lanes::width pairs at a time without
-/// branches (ContactLaw::evaluate), and the loop adds the forces in list order. A pair's
-/// arithmetic is that of ContactLaw::operator() for one pair. A wet law's bridged pairs that are
-/// apart go to a BridgeBatch instead: their force is normal only, so they need neither the
-/// rotations nor the spring (ContactLaw::evaluateApart).
+/// branches (the law's evaluate), and the loop adds the forces in list order. A pair's
+/// arithmetic is that of the law's operator() for one pair. The held pairs apart of a law that
+/// acts apart (a wet law's bridged pairs) go to a BridgeBatch instead: their force is normal only,
+/// so they need neither the rotations nor the spring (the law's evaluateApart). `Columns` is the
+/// number of the law's per-pair constants (its constantColumns): constant[c] holds column c.
 
-#include "dem/core/Lanes.hpp"
+#include "dem/simd/Lanes.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <initializer_list>
 
-namespace dem::contact {
+namespace dem::pairloop {
 
 /// What the pair loop's scan of the list writes of each pair it keeps: the list entry, the two
 /// grains, r_ij and |r_ij|^2: the first part of either batch (a wet law's scan writes each pair
@@ -52,7 +54,9 @@ struct PairCandidates {
     }
 };
 
+template <int Columns>
 struct PairBatch : PairCandidates {
+    static constexpr bool holdsContacts = true;
     // Gathered by the pair loop: v_i - v_j, w_i, w_j.
     alignas(64) double dvx[length], dvy[length], dvz[length];
     alignas(64) double wix[length], wiy[length], wiz[length], wjx[length], wjy[length], wjz[length];
@@ -66,10 +70,12 @@ struct PairBatch : PairCandidates {
     // The pair's history, read by the loop and updated by the law.
     alignas(64) double sx[length], sy[length], sz[length];  ///< tangential spring [m]
     alignas(64) std::uint8_t contact[length];  ///< set by the law: 1 where the grains overlap (the loop stores it in the state)
-    // Wet laws only: whether a bridge joins the pair (1 or 0, a double for the lanes' masks; read
-    // and updated by the law) and the bridge's constants (ContactLaw::pairConstants).
+    // Laws that act apart only: whether a bridge joins the pair (1 or 0, a double for the lanes'
+    // masks; read and updated by the law).
     alignas(64) double bridged[length];
-    alignas(64) double pull[length], inverseDecay[length];  ///< kappa sqrt(R_i R_j) [N], 1 / lambda [1/m]
+    /// The law's constants of each pair (its pairConstants), column by column. At least two
+    /// columns, so that the arrays after them keep their places whatever the law.
+    alignas(64) double constant[std::max(Columns, 2)][length];
     // Set by the law.
     alignas(64) double normalForce[length];  ///< F_n [N]
     alignas(64) double fx[length], fy[length], fz[length];  ///< f_t [N]
@@ -78,19 +84,23 @@ struct PairBatch : PairCandidates {
     /// history, so that the lanes past the end compute finite numbers that nothing reads.
     void pad() {
         padCandidates();
-        for (double* a : {dvx, dvy, dvz, wix, wiy, wiz, wjx, wjy, wjz, sx, sy, sz, bridged, pull, inverseDecay}) fill(a, size, 0.0);
+        for (double* a : {dvx, dvy, dvz, wix, wiy, wiz, wjx, wjy, wjz, sx, sy, sz, bridged}) fill(a, size, 0.0);
+        for (auto& column : constant) fill(column, size, 0.0);
         fill(radiusI, size, 0.25);
         fill(radiusJ, size, 0.25);
     }
 };
 
-/// Up to `capacity` bridged pairs that are apart (wet laws): a normal force only (capillary and
-/// viscous), so the loop gathers neither angular velocities nor springs and adds no torque.
+/// Up to `capacity` held pairs that are apart (a wet law's bridged pairs): a normal force only
+/// (capillary and viscous), so the loop gathers neither angular velocities nor springs and adds
+/// no torque.
+template <int Columns>
 struct BridgeBatch : PairCandidates {
-    // Gathered by the pair loop: radii, v_i - v_j, the bridge's constants (ContactLaw::pairConstants).
+    static constexpr bool holdsContacts = false;
+    // Gathered by the pair loop: radii, v_i - v_j, the law's constants (its pairConstants).
     alignas(64) double radiusI[length], radiusJ[length];
     alignas(64) double dvx[length], dvy[length], dvz[length];
-    alignas(64) double pull[length], inverseDecay[length];  ///< kappa sqrt(R_i R_j) [N], 1 / lambda [1/m]
+    alignas(64) double constant[std::max(Columns, 2)][length];  ///< as PairBatch::constant
     // Set by the pair loop.
     alignas(64) double nx[length], ny[length], nz[length];  ///< unit normal, from j to i
     alignas(64) double gap[length];  ///< g [m]
@@ -102,10 +112,11 @@ struct BridgeBatch : PairCandidates {
     /// As PairBatch::pad.
     void pad() {
         padCandidates();
-        for (double* a : {dvx, dvy, dvz, pull, inverseDecay}) fill(a, size, 0.0);
+        for (double* a : {dvx, dvy, dvz}) fill(a, size, 0.0);
+        for (auto& column : constant) fill(column, size, 0.0);
         fill(radiusI, size, 0.25);
         fill(radiusJ, size, 0.25);
     }
 };
 
-}  // namespace dem::contact
+}  // namespace dem::pairloop

@@ -55,6 +55,14 @@ inline Real sqrt(Real a) {
 #endif
 }
 inline Real select(Mask m, Real a, Real b) { return m ? a : b; }
+#if defined(__AVX512F__)
+/// The same on the AVX-512 scan's numbers: a bit per lane.
+inline __m512d select(__mmask8 m, __m512d a, __m512d b) { return _mm512_mask_blend_pd(m, b, a); }
+#endif
+#if defined(__AVX__)
+/// The same on the AVX2 scan's numbers: a mask of all-ones or all-zeros doubles.
+inline __m256d select(__m256d m, __m256d a, __m256d b) { return _mm256_blendv_pd(b, a, m); }
+#endif
 
 /// 1 / sqrt(a) of each lane, for a > 0 and finite. With AVX-512 the hardware's estimate
 /// (relative error below 2^-14) refined by two Newton steps, y <- y (3/2 - a y^2 / 2), each of
