@@ -6,6 +6,7 @@
 // forces, torques and pair states agree to round-off, on one thread and on three row blocks.
 
 #include "dem/contact/Laws.hpp"
+#include "dem/contact/cohesion/WillettCapillary.hpp"
 #include "dem/neighbour/VerletList.hpp"
 #include "dem/pairloop/PairLoop.hpp"
 
@@ -25,7 +26,8 @@ namespace {
 
 using namespace dem;
 
-/// The paper's law, or the same scene's grains as Hertz-Mindlin ones (E 1e8 Pa, nu 0.3, e 0.5).
+/// The paper's law, or the same scene's grains as Hertz-Mindlin ones (E 1e8 Pa, nu 0.3, e 0.5), and
+/// the paper's bridge or Willett's.
 template <class Law>
 Law paperLaw() {
     Law law{};
@@ -47,6 +49,8 @@ Law paperLaw() {
 
 using HertzMindlinWet = contact::ContactLaw<contact::HertzSpringDashpot, contact::MindlinSpringDashpot, contact::RichefeuCapillary,
                                             contact::BridgeViscous>;
+using WillettWet = contact::ContactLaw<contact::LinearSpringDashpot, contact::CoulombSpringDashpot, contact::WillettCapillary,
+                                       contact::BridgeViscous>;
 
 /// Smaller and faster than the threads test's lattice: some contacts slide.
 void makeScene(ParticleArrays& p, Box& box, unsigned seed, double smallFraction) {
@@ -233,6 +237,8 @@ TEST(PairLoopOracle, HertzMindlinLoopWithoutConstantsMatchesOnePairAtATime) {
     compareWithOracle<contact::HertzMindlinContact>(false, 16, 1, Loop::batched);
 }
 TEST(PairLoopOracle, WetHertzMindlinLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<HertzMindlinWet>(true, 17, 3); }
+TEST(PairLoopOracle, WillettLoopMatchesOnePairAtATime) { compareWithOracle<WillettWet>(true, 18); }
+TEST(PairLoopOracle, WillettLoopBatchedWithoutConstantsMatchesOnePairAtATime) { compareWithOracle<WillettWet>(false, 19, 1, Loop::batched); }
 
 #ifdef DEM_PAIR_SCAN_AVX2
 // The AVX2 scan's compression (no compressing store there): for each of the 16 masks of 4 lanes,

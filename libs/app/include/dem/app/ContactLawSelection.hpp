@@ -7,10 +7,11 @@
 /// run-time branching on the model (docs/developer/adding-a-law.md).
 ///   normalModel     linear | hertz          (constant/granularProperties)
 ///   tangentialModel linear | mindlin        (mindlin with hertz only)
-///   model           none | richefeu         (constant/capillaryProperties; viscosity 0: no viscous part)
+///   model           none | richefeu | willett  (constant/capillaryProperties; viscosity 0: no viscous part)
 
 #include "dem/app/CaseSettings.hpp"
 #include "dem/contact/Laws.hpp"
+#include "dem/contact/cohesion/WillettCapillary.hpp"
 
 #include <string>
 #include <string_view>
@@ -32,7 +33,8 @@ inline constexpr std::tuple normalModels{Registered<contact::LinearSpringDashpot
                                          Registered<contact::HertzSpringDashpot>{"hertz"}};
 inline constexpr std::tuple tangentialModels{Registered<contact::CoulombSpringDashpot>{"linear"},
                                              Registered<contact::MindlinSpringDashpot>{"mindlin"}};
-inline constexpr std::tuple capillaryModels{Registered<contact::NoCohesion>{"none"}, Registered<contact::RichefeuCapillary>{"richefeu"}};
+inline constexpr std::tuple capillaryModels{Registered<contact::NoCohesion>{"none"}, Registered<contact::RichefeuCapillary>{"richefeu"},
+                                            Registered<contact::WillettCapillary>{"willett"}};
 
 /// The names of a registry's parts, in order (a reader's valid choices).
 template <class... Parts>
@@ -72,6 +74,9 @@ void withRegistered(Models const& models, std::string_view name, F&& f) {
 /// Each cohesion part built from the case's settings.
 inline contact::RichefeuCapillary makeCohesion(std::type_identity<contact::RichefeuCapillary>, CapillaryProperties const& c) {
     return {c.kappa, c.bridgeVolume, c.lambdaFactor, c.ruptureDistance()};
+}
+inline contact::WillettCapillary makeCohesion(std::type_identity<contact::WillettCapillary>, CapillaryProperties const& c) {
+    return {c.kappa, c.bridgeVolume, c.ruptureDistance()};
 }
 
 /// Calls f(normal, tangential) with the elastic parts the case's settings name.
