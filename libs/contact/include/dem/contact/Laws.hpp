@@ -5,6 +5,7 @@
 /// normal, tangential and cohesion parts that go together.
 
 #include "dem/contact/ContactLaw.hpp"
+#include "dem/contact/PairLaw.hpp"
 #include "dem/contact/cohesion/RichefeuCapillary.hpp"
 #include "dem/contact/normal/HertzSpringDashpot.hpp"
 #include "dem/contact/normal/LinearSpringDashpot.hpp"
@@ -31,5 +32,7 @@ static_assert(!DryContact::hasCohesion && !DryContact::hasViscous);
 static_assert(CapillaryContact::hasCohesion && !CapillaryContact::hasViscous);
 static_assert(WetContact::hasCohesion && WetContact::hasViscous);
 static_assert(std::is_trivially_copyable_v<WetContact>);
+// Each meets the pair loop's contract.
+static_assert(PairLaw<DryContact> && PairLaw<CapillaryContact> && PairLaw<WetContact> && PairLaw<HertzMindlinContact>);
 
 }  // namespace dem::contact

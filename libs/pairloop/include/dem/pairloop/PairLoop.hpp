@@ -5,6 +5,7 @@
 /// inside. This is the driver: the rows cut over threads, the spills, the trailing pass; the work
 /// on one share of rows is BatchedRows.hpp's.
 
+#include "dem/contact/PairLaw.hpp"
 #include "dem/core/ContactArrays.hpp"
 #include "dem/pairloop/BatchedRows.hpp"
 
@@ -39,7 +40,7 @@ namespace dem::pairloop {
 /// hands on its grains beyond every earlier block's partners (its spill) during its loop (slot
 /// t), and the rest once the loop is done, with their spills, cut evenly over the threads (slot:
 /// the thread's number).
-template <class Law, class Trailing = NoTrailing>
+template <contact::PairLaw Law, class Trailing = NoTrailing>
 PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleArrays& p, Box const& box,
                                      Eigen::Matrix3Xd const& velocity, Eigen::Matrix3Xd const& angularVelocity,
                                      double dt, PairForceRecord* record = nullptr,
@@ -130,7 +131,7 @@ PairLoopStatistics computePairForces(Law const& law, VerletList& list, ParticleA
 
 /// law.pairConstants(R_i, R_j) of the listed pairs of rows [rowBegin, rowEnd) into `constants`
 /// (sized to the list's pairs), for computePairForces until the next build.
-template <class Law>
+template <contact::PairLaw Law>
 void fillPairConstants(Law const& law, VerletList const& list, ParticleArrays const& p,
                        std::vector<typename Law::PairConstants>& constants, Index rowBegin, Index rowEnd) {
     auto const& offsets = list.offsets();
