@@ -38,8 +38,8 @@ inline void store(double* p, Real r) { std::memcpy(p, &r, sizeof r); }
 inline Real broadcast(double v) { return Real{} + v; }
 
 /// The square root of each lane, correctly rounded (IEEE 754) as std::sqrt: the same bits. With
-/// the x86 vector units, one instruction for all lanes; a loop over the lanes, which GCC 12 made two
-/// half-width square roots joined through the stack, cost the dry step 3 % (perf, full-size flow).
+/// the x86 vector units, one instruction for all lanes (a loop over the lanes, GCC 12 compiles
+/// into two half-width square roots joined through the stack).
 inline Real sqrt(Real a) {
 #if defined(__AVX512F__)
     // All lanes kept by the mask: _mm512_sqrt_pd's undefined source set GCC 12's -Wuninitialized off.

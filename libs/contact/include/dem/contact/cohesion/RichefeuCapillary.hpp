@@ -52,8 +52,8 @@ struct RichefeuCapillary {
     double operator()(double gap, double radiusI, double radiusJ) const { return (*this)(gap, constants(radiusI, radiusJ)); }
     /// The same on lanes of pairs (the batched pair loop): in contact exactly -kappa R, as
     /// operator(); apart, the exponential of all lanes at once (lanes::exp, within an ulp of
-    /// std::exp: a call of std::exp per lane took 4 % of a wet step). Lanes all in contact (every
-    /// lane of the loop's contact batch) skip the exponential.
+    /// std::exp, instead of a call of std::exp per lane). Lanes all in contact (every lane of the
+    /// loop's contact batch) skip the exponential.
     lanes::Real operator()(lanes::Real gap, std::array<lanes::Real, constantColumns> const& c) const {
         auto const [pull, inverseDecay] = c;
         auto const apart = gap > 0.0;
