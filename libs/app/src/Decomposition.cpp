@@ -1,6 +1,7 @@
 #include "dem/app/Decomposition.hpp"
 
 #include "dem/app/CaseSettings.hpp"
+#include "dem/app/ContactLawSelection.hpp"
 #include "dem/app/SceneIO.hpp"
 #include "dem/caseio/AtomicFile.hpp"
 #include "dem/caseio/InputError.hpp"
@@ -112,9 +113,10 @@ fs::path processorDir(caseio::CaseDirectory const& run, int k) { return run.root
 
 double interactionReach(caseio::CaseDirectory const& run, ControlSettings const& control, ParticleArrays const& grains) {
     std::ostringstream quiet;  // the settings' notes belong to the solver's run, not here
+    GranularProperties const granular = readGranularProperties(run, quiet);
     CapillaryProperties const capillary = readCapillaryProperties(run, sampleMeans(grains).meanDiameter, quiet);
     double const skin = control.skinFactor * 2.0 * grains.radius.minCoeff();
-    return capillary.interactionRange(grains.radius.maxCoeff()) + skin;
+    return interactionRange(granular, capillary, grains.radius.maxCoeff()) + skin;
 }
 
 Decomposition readDecomposition(caseio::CaseDirectory const& run, Box const& box, ParticleArrays const& grains,

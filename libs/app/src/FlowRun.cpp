@@ -286,7 +286,7 @@ FlowStart prepareStart(caseio::CaseDirectory const& run, caseio::CaseDirectory c
     double const dt = control.deltaT;
 
     // Minimum image needs every interaction shorter than half a period.
-    double const range = capillary.interactionRange(p.radius.maxCoeff());
+    double const range = interactionRange(granular, capillary, p.radius.maxCoeff());
     for (auto [period, axis] : {std::pair{box.periodX, "x"}, std::pair{box.periodY, "y"}}) {
         if (period > 0.0 && period <= 2.0 * range) {
             std::ostringstream s;
@@ -624,7 +624,7 @@ int runFlowSolverParallel(caseio::CaseDirectory const& run, std::ostream& log, s
                 p.reorder(order);
             }
             begin = prepareStart(run, *processor, flow, whole, start, out, options);
-            ghostWidth = begin.capillary.interactionRange(p.radius.maxCoeff()) + begin.rc.skin;
+            ghostWidth = interactionRange(flow.granular, begin.capillary, p.radius.maxCoeff()) + begin.rc.skin;
             std::ostringstream quiet;
             cut = readDecomposition(run, flow.box, p, ghostWidth, quiet);
             // An open direction's cut is where decomposeCase put it (the grains' extent then).

@@ -46,9 +46,6 @@ struct CapillaryProperties {
     double lambdaFactor = 0.9;   ///< c of eq. 5
     double ruptureDistance() const;  ///< d_rupt = (1 + theta/2) V_b^(1/3) [m]
     bool wet() const { return model != "none"; }
-    /// How far apart two grains of radius `largestRadius` still interact, centre to centre:
-    /// 2 R_max, plus d_rupt where bridges act [m].
-    double interactionRange(double largestRadius) const { return 2.0 * largestRadius + (wet() ? ruptureDistance() : 0.0); }
 };
 
 /// constant/gravity.

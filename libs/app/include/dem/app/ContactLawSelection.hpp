@@ -119,4 +119,13 @@ void withContactLaw(GranularProperties const& g, CapillaryProperties const& c, F
     });
 }
 
+/// How far apart two grains of radius `largestRadius` may be while they interact, centre to
+/// centre: the law's interactionRange for a held pair touching at 2 R_max (the ghost width, the
+/// check of the periods); the law's own rule, whatever parts the case names.
+inline double interactionRange(GranularProperties const& g, CapillaryProperties const& c, double largestRadius) {
+    double range = 0.0;
+    withContactLaw(g, c, [&](auto const& law) { range = law.interactionRange(2.0 * largestRadius, true); });
+    return range;
+}
+
 }  // namespace dem::app
