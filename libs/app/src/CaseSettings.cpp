@@ -24,14 +24,12 @@ double CapillaryProperties::ruptureDistance() const {
 
 double GranularProperties::stiffnessAt(double radius) const {
     if (!hertz()) return normalStiffness;
-    auto const law = contact::HertzSpringDashpot::of(youngModulus, poissonRatio, restitution, density);
-    return law.tangentStiffness(radius, radius, 0.01 * radius);
+    return makePart(std::type_identity<contact::HertzSpringDashpot>{}, *this).tangentStiffness(radius, radius, 0.01 * radius);
 }
 
 double GranularProperties::dampingAt(double radius) const {
     if (!hertz()) return normalDamping;
-    auto const law = contact::HertzSpringDashpot::of(youngModulus, poissonRatio, restitution, density);
-    return law.constants(radius, radius)[1] * std::sqrt(std::sqrt(0.01 * radius));
+    return makePart(std::type_identity<contact::HertzSpringDashpot>{}, *this).dampingAt(radius, radius, 0.01 * radius);
 }
 
 GranularProperties readGranularProperties(caseio::CaseDirectory const& run, std::ostream& log) {
@@ -54,13 +52,12 @@ GranularProperties readGranularProperties(caseio::CaseDirectory const& run, std:
         g.youngModulus = d.scalar("youngModulus", Range::positive());
         g.poissonRatio = d.scalar("poissonRatio", Range::closedOpen(0.0, 0.5));
         g.restitution = d.scalar("restitution", Range::openClosed(0.0, 1.0));
+        g.dampingRatio = contact::HertzSpringDashpot::dampingRatioFor(g.restitution);
         for (char const* key : {"kn", "gammaN"}) unused(key);
     } else {
         g.normalStiffness = d.scalar("kn", Range::positive());
         g.normalDamping = d.scalar("gammaN", Range::nonNegative());
-        for (char const* key : {"youngModulus", "poissonRatio", "restitution"}) {
-            if (g.tangentialModel != "mindlin") unused(key);
-        }
+        for (char const* key : {"youngModulus", "poissonRatio", "restitution"}) unused(key);  // mindlin needs hertz
     }
     if (g.tangentialModel == "linear") {
         g.tangentialStiffness = d.scalar("kt", Range::nonNegative());

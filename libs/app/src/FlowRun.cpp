@@ -186,18 +186,18 @@ void checkInitialOverlaps(ParticleArrays const& p, Box const& box, double limit,
     }
 }
 
-/// The start's masses and speeds, checked before anything is written: a grain whose mass is
-/// not a finite positive number, or that would cross more than the smallest radius in one step
-/// (it would pass through grains before any contact could be seen; the run's own speed check,
-/// maxStepTravel, is far stricter), is bad input of the time folder.
 /// The overlap (of the smaller radius) at which a Hertz contact balances the capillary pull of two
 /// touching grains, the largest on the smallest: kappa sqrt(R_i R_j) = k_H h^(3/2).
 double heldOverlapHertz(GranularProperties const& granular, double kappa, double largest, double smallest) {
-    auto const law = contact::HertzSpringDashpot::of(granular.youngModulus, granular.poissonRatio, granular.restitution, granular.density);
+    auto const law = makePart(std::type_identity<contact::HertzSpringDashpot>{}, granular);
     double const pull = kappa * std::sqrt(largest * smallest);
     return std::pow(pull / law.constants(largest, smallest)[0], 2.0 / 3.0) / smallest;
 }
 
+/// The start's masses and speeds, checked before anything is written: a grain whose mass is
+/// not a finite positive number, or that would cross more than the smallest radius in one step
+/// (it would pass through grains before any contact could be seen; the run's own speed check,
+/// maxStepTravel, is far stricter), is bad input of the time folder.
 void checkInitialState(ParticleArrays const& p, ControlSettings const& control, GranularProperties const& granular,
                        std::string const& folder) {
     double const minRadius = p.radius.minCoeff();

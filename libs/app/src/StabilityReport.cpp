@@ -1,8 +1,7 @@
 #include "dem/app/StabilityReport.hpp"
 
+#include "dem/app/ContactLawSelection.hpp"
 #include "dem/contact/CollisionTime.hpp"
-#include "dem/contact/normal/HertzSpringDashpot.hpp"
-#include "dem/contact/tangential/MindlinSpringDashpot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -66,10 +65,8 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
     std::snprintf(line, sizeof line, "  %-34s %10s %8s %8s %10s %10s %10s %10s %10s %8s\n", "pair", "t_c [s]", "e", "dt/t_c",
                   "spring", "normal", "dashpot", "tangent", "lubric.", "worst");
     log << line;
-    contact::HertzSpringDashpot const hertz =
-        g.hertz() ? contact::HertzSpringDashpot::of(g.youngModulus, g.poissonRatio, g.restitution, g.density) : contact::HertzSpringDashpot{};
-    contact::MindlinSpringDashpot const mindlin = contact::MindlinSpringDashpot::of(g.youngModulus, g.poissonRatio,
-                                                                                   hertz.dampingRatio, g.friction, g.density);
+    auto const hertz = makePart(std::type_identity<contact::HertzSpringDashpot>{}, g);
+    auto const mindlin = makePart(std::type_identity<contact::MindlinSpringDashpot>{}, g);
     if (g.hertz()) {
         log << "Hertz contacts (E = " << g.youngModulus << " Pa, nu = " << g.poissonRatio << ", e = " << g.restitution
             << ", damping ratio " << hertz.dampingRatio << "), tangential " << g.tangentialModel
@@ -84,11 +81,10 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
             double const h = maxOverlap * std::min(cand.radiusI, cand.radiusJ);
             auto const constants = hertz.constants(cand.radiusI, cand.radiusJ);
             kn = hertz.tangentStiffness(cand.radiusI, cand.radiusJ, h);
-            gammaN = constants[1] * std::sqrt(std::sqrt(h));
+            gammaN = hertz.dampingAt(cand.radiusI, cand.radiusJ, h);
             if (g.tangentialModel == "mindlin") {
-                auto const t = mindlin.constants(cand.radiusI, cand.radiusJ);
-                kt = t[0] * std::sqrt(h);
-                gammaT = t[2] * std::sqrt(std::sqrt(h));
+                kt = mindlin.stiffnessAt(cand.radiusI, cand.radiusJ, h);
+                gammaT = mindlin.dampingAt(cand.radiusI, cand.radiusJ, h);
             }
             // The undamped collision reaching h: m* v^2 / 2 = (2/5) k_H h^(5/2); t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5).
             double const speed = std::sqrt(0.8 * constants[0] * std::pow(h, 2.5) / cand.mass);

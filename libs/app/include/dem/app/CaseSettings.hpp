@@ -27,6 +27,7 @@ struct GranularProperties {
     double youngModulus = 0.0;        ///< E [Pa] (hertz)
     double poissonRatio = 0.0;        ///< nu (hertz)
     double restitution = 1.0;         ///< e of a head-on collision (hertz)
+    double dampingRatio = 0.0;        ///< zeta, solved from e once, where the file is read (hertz)
     bool hertz() const { return normalModel == "hertz"; }
     /// The normal stiffness [N/m] and damping [N s/m] of two grains of radius R: kn and gammaN,
     /// or a Hertz contact's at an overlap of 1 % of R (for what needs one number: packGenerator's

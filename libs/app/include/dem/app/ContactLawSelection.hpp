@@ -54,14 +54,13 @@ inline contact::LinearSpringDashpot makePart(std::type_identity<contact::LinearS
     return {g.normalStiffness, g.normalDamping};
 }
 inline contact::HertzSpringDashpot makePart(std::type_identity<contact::HertzSpringDashpot>, GranularProperties const& g) {
-    return contact::HertzSpringDashpot::of(g.youngModulus, g.poissonRatio, g.restitution, g.density);
+    return contact::HertzSpringDashpot::withDampingRatio(g.youngModulus, g.poissonRatio, g.dampingRatio, g.density);
 }
 inline contact::CoulombSpringDashpot makePart(std::type_identity<contact::CoulombSpringDashpot>, GranularProperties const& g) {
     return {g.tangentialStiffness, g.tangentialDamping, g.friction};
 }
 inline contact::MindlinSpringDashpot makePart(std::type_identity<contact::MindlinSpringDashpot>, GranularProperties const& g) {
-    return contact::MindlinSpringDashpot::of(g.youngModulus, g.poissonRatio, contact::HertzSpringDashpot::dampingRatioFor(g.restitution),
-                                            g.friction, g.density);
+    return contact::MindlinSpringDashpot::of(g.youngModulus, g.poissonRatio, g.dampingRatio, g.friction, g.density);
 }
 
 /// Calls f(part) with the registered part named `name` (one of `models`, which the reader checked).

@@ -41,10 +41,7 @@ struct WillettCapillary {
         T const s = lanes::max(gap, T{} + 0.0) * c[1];
         return -c[0] / (1.0 + s * (1.05 + 2.5 * s));
     }
-    double operator()(double gap, double radiusI, double radiusJ) const {
-        auto const c = constants(radiusI, radiusJ);
-        return (*this)(gap, std::array<double, constantColumns>{c[0], c[1]});
-    }
+    double operator()(double gap, double radiusI, double radiusJ) const { return (*this)(gap, constants(radiusI, radiusJ)); }
 };
 
 }  // namespace dem::contact

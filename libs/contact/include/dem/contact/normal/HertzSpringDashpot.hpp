@@ -25,9 +25,13 @@ struct HertzSpringDashpot {
     double dampingRatio = 0.0;      ///< zeta [-], from the restitution (dampingRatioFor)
     double density = 0.0;           ///< rho [kg/m^3], for the pair's m*
 
-    /// From E [Pa], nu [-], e in (0, 1] and rho [kg/m^3].
+    /// From E [Pa], nu [-], e in (0, 1] and rho [kg/m^3] (solves for zeta: dampingRatioFor).
     static HertzSpringDashpot of(double youngModulus, double poissonRatio, double restitution, double density) {
-        return {youngModulus / (2.0 * (1.0 - poissonRatio * poissonRatio)), dampingRatioFor(restitution), density};
+        return withDampingRatio(youngModulus, poissonRatio, dampingRatioFor(restitution), density);
+    }
+    /// From E, nu, zeta already solved (dampingRatioFor) and rho.
+    static HertzSpringDashpot withDampingRatio(double youngModulus, double poissonRatio, double dampingRatio, double density) {
+        return {youngModulus / (2.0 * (1.0 - poissonRatio * poissonRatio)), dampingRatio, density};
     }
 
     /// Per pair: column 0 the stiffness (4/3) E* sqrt(R*) [N/m^1.5], column 1 the damping
@@ -36,10 +40,12 @@ struct HertzSpringDashpot {
     using Constants = std::array<double, constantColumns>;
     Constants constants(double radiusI, double radiusJ) const {
         double const stiffness = 4.0 / 3.0 * effectiveModulus * std::sqrt(reducedRadius(radiusI, radiusJ));
-        return {stiffness, dampingRatio * std::sqrt(stiffness * effectiveMass(radiusI, radiusJ))};
+        return {stiffness, dampingRatio * std::sqrt(stiffness * effectiveMass(density, radiusI, radiusJ))};
     }
+    /// R* = R_i R_j / (R_i + R_j) [m].
     static double reducedRadius(double radiusI, double radiusJ) { return radiusI * radiusJ / (radiusI + radiusJ); }
-    double effectiveMass(double radiusI, double radiusJ) const {
+    /// m* = m_i m_j / (m_i + m_j) of two spheres of density rho [kg].
+    static double effectiveMass(double density, double radiusI, double radiusJ) {
         double const ci = radiusI * radiusI * radiusI, cj = radiusJ * radiusJ * radiusJ;
         return 4.0 / 3.0 * std::numbers::pi * density * ci * cj / (ci + cj);
     }
@@ -56,6 +62,10 @@ struct HertzSpringDashpot {
     /// is taken at the largest expected overlap.
     double tangentStiffness(double radiusI, double radiusJ, double overlap) const {
         return 2.0 * effectiveModulus * std::sqrt(reducedRadius(radiusI, radiusJ) * overlap);
+    }
+    /// The dashpot's coefficient at overlap h, zeta sqrt((4/3) E* sqrt(R*) m*) h^(1/4) [N s/m].
+    double dampingAt(double radiusI, double radiusJ, double overlap) const {
+        return constants(radiusI, radiusJ)[1] * std::sqrt(std::sqrt(overlap));
     }
 
     /// The restitution coefficient of a head-on collision under damping ratio zeta, with the

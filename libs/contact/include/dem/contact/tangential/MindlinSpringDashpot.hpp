@@ -1,12 +1,12 @@
 #pragma once
 /// \file MindlinSpringDashpot.hpp
 
+#include "dem/contact/normal/HertzSpringDashpot.hpp"
 #include "dem/contact/tangential/CoulombSpringDashpot.hpp"
 #include "dem/simd/Lanes.hpp"
 
 #include <array>
 #include <cmath>
-#include <numbers>
 
 namespace dem::contact {
 
@@ -38,11 +38,16 @@ struct MindlinSpringDashpot {
     static constexpr int constantColumns = 3;
     using Constants = std::array<double, constantColumns>;
     Constants constants(double radiusI, double radiusJ) const {
-        double const reduced = radiusI * radiusJ / (radiusI + radiusJ);
-        double const ci = radiusI * radiusI * radiusI, cj = radiusJ * radiusJ * radiusJ;
-        double const mass = 4.0 / 3.0 * std::numbers::pi * density * ci * cj / (ci + cj);
-        double const stiffness = 8.0 * effectiveShearModulus * std::sqrt(reduced);
+        double const stiffness = 8.0 * effectiveShearModulus * std::sqrt(HertzSpringDashpot::reducedRadius(radiusI, radiusJ));
+        double const mass = HertzSpringDashpot::effectiveMass(density, radiusI, radiusJ);
         return {stiffness, 1.0 / stiffness, 2.0 * dampingRatio * std::sqrt(stiffness * mass / 6.0)};
+    }
+    /// k_t = 8 G* sqrt(R* h) [N/m] and gamma_t [N s/m] at overlap h (the start-up report's limits).
+    double stiffnessAt(double radiusI, double radiusJ, double overlap) const {
+        return constants(radiusI, radiusJ)[0] * std::sqrt(overlap);
+    }
+    double dampingAt(double radiusI, double radiusJ, double overlap) const {
+        return constants(radiusI, radiusJ)[2] * std::sqrt(std::sqrt(overlap));
     }
 
     /// The spring's update of one step: turned into the current tangent plane, then grown by
