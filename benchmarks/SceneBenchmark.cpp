@@ -125,8 +125,7 @@ double median(std::vector<double> v) {
 template <class Law>
 Law benchmarkLaw() {
     if constexpr (std::is_same_v<Law, contact::HertzMindlinContact>) {
-        auto const normal = contact::HertzSpringDashpot::of(7e10, 0.25, 0.5, 2600.0);
-        return {normal, contact::MindlinSpringDashpot::of(7e10, 0.25, normal.dampingRatio, 0.4, 2600.0), {}, {}};
+        return contact::hertzMindlinLaw(7e10, 0.25, 0.5, 0.4, 2600.0);
     } else {
         return bench::paperLaw<Law>();
     }

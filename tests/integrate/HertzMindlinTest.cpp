@@ -25,9 +25,7 @@ constexpr double youngModulus = 1e8, poissonRatio = 0.3;  // a soft grain: 150-3
 constexpr double dt = 1e-7;
 
 contact::HertzMindlinContact hertzMindlin(double restitution, double friction = mu) {
-    auto const normal = contact::HertzSpringDashpot::of(youngModulus, poissonRatio, restitution, rho);
-    auto const tangential = contact::MindlinSpringDashpot::of(youngModulus, poissonRatio, normal.dampingRatio, friction, rho);
-    return {normal, tangential, {}, {}};
+    return contact::hertzMindlinLaw(youngModulus, poissonRatio, restitution, friction, rho);
 }
 
 struct Impact {

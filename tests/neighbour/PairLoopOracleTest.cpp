@@ -32,8 +32,9 @@ template <class Law>
 Law paperLaw() {
     Law law{};
     if constexpr (std::is_same_v<decltype(law.normal), contact::HertzSpringDashpot>) {
-        law.normal = contact::HertzSpringDashpot::of(1e8, 0.3, 0.5, 2600.0);
-        law.tangential = contact::MindlinSpringDashpot::of(1e8, 0.3, law.normal.dampingRatio, 0.4, 2600.0);
+        auto const elastic = contact::hertzMindlinLaw(1e8, 0.3, 0.5, 0.4, 2600.0);
+        law.normal = elastic.normal;
+        law.tangential = elastic.tangential;
     } else {
         law.normal = {1e6, 0.5};
         law.tangential = {8e5, 0.5, 0.4};

@@ -354,12 +354,10 @@ std::string plotScript(StudySettings const& s, std::vector<Run> const& runs, std
             bool first = true;
             for (Run const& r : runs) {
                 if (r.angle != a) continue;
-                gp << (first ? "" : ", ") << gnuplotQuoted(fs::relative(r.path / file, study).string()) << " using 1:("
-                   ;
+                gp << (first ? "" : ", ") << gnuplotQuoted(fs::relative(r.path / file, study).string()) << " using 1:(";
                 if (logscale) gp << "$" << column << " > 0 ? ";
-                gp << "$" << column
-                   << (logscale ? " : 1/0" : "") << ") with lines linewidth 1.5 linecolor " << r.variant + 1 << " title "
-                   << gnuplotQuoted(s.variants[r.variant].name);
+                gp << "$" << column << (logscale ? " : 1/0" : "") << ") with lines linewidth 1.5 linecolor " << r.variant + 1
+                   << " title " << gnuplotQuoted(s.variants[r.variant].name);
                 first = false;
             }
             gp << "\n";

@@ -27,6 +27,14 @@ using WetContact = ContactLaw<LinearSpringDashpot, CoulombSpringDashpot, Richefe
 /// `normalModel hertz; tangentialModel mindlin;`: Hertz-Mindlin grains, dry.
 using HertzMindlinContact = ContactLaw<HertzSpringDashpot, MindlinSpringDashpot>;
 
+/// Hertz-Mindlin grains of Young modulus E [Pa], Poisson ratio nu, restitution e, friction mu and
+/// density rho [kg/m^3]: both parts with the one damping ratio solved from e.
+inline HertzMindlinContact hertzMindlinLaw(double youngModulus, double poissonRatio, double restitution, double friction,
+                                           double density) {
+    auto const normal = HertzSpringDashpot::of(youngModulus, poissonRatio, restitution, density);
+    return {normal, MindlinSpringDashpot::of(youngModulus, poissonRatio, normal.dampingRatio, friction, density), {}, {}};
+}
+
 // A dry scene pays nothing for capillarity: its law has no bridge part at all.
 static_assert(!DryContact::hasCohesion && !DryContact::hasViscous);
 static_assert(CapillaryContact::hasCohesion && !CapillaryContact::hasViscous);
