@@ -166,13 +166,13 @@ TEST(WetFlowSolver, RunTimeWritesKeepToTheMultiplesOfWriteIntervalThroughARestar
 
 /// A small wet scene: a fixed base of 1.6 mm grains and three loose layers of polydisperse grains
 /// with random velocities, periodic in x and y, on a 25 degree incline.
-void writeWetScene(fs::path const& root, std::uint32_t seed) {
+void writeWetScene(fs::path const& root, std::uint32_t seed, std::string const& granularLines = "") {
     writeText(root / "system" / "controlDict",
               header("system", "controlDict") +
                   "startFrom latestTime;\nendTime 7.2e-4;\ndeltaT 1.2e-7;\nwriteControl timeStep;\nwriteInterval 1500;\n"
                   "writeFormat binary;\nwriteContacts yes;\nenergyInterval 6e-5;\n");
     writeText(root / "constant" / "granularProperties",
-              header("constant", "granularProperties") + "rho 2600;\nkn 1e6;\nkt 8e5;\ngammaN 0.5;\ngammaT 0.5;\nmu 0.4;\n");
+              header("constant", "granularProperties") + "rho 2600;\nkn 1e6;\nkt 8e5;\ngammaN 0.5;\ngammaT 0.5;\nmu 0.4;\n" + granularLines);
     writeText(root / "constant" / "capillaryProperties",
               header("constant", "capillaryProperties") +
                   "model richefeu;\ncohesionStress 117.52;\nviscosity 0.2;\n");
@@ -288,6 +288,59 @@ TEST(WetFlowSolver, RestartFromAnyTimeFolderIsBitIdentical) {
         EXPECT_TRUE(bitEqual(p.info.time, endParticles.info.time));
         EXPECT_EQ(p.info.step, endParticles.info.step);
     }
+}
+
+TEST(WetFlowSolver, RestartWithRollingResistanceIsBitIdentical) {
+    // rollingModel epsd2: each pair's rolling torque is restart state (contacts.vtp's rollingTorque),
+    // so a run restarted from a time folder continues bit for bit; and the torque changes the run.
+    TemporaryCase whole("rollingWhole");
+    writeWetScene(whole.path(), 7, "rollingModel epsd2;\nrollingFriction 0.1;\n");
+    auto const r = runApplication("wetFlowSolver", "-case " + whole.path().string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("rollingModel epsd2 (mu_r = 0.1)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Rolling resistance epsd2 (mu_r = 0.1"), std::string::npos) << r.output;
+    auto const times = dem::caseio::CaseDirectory(whole.path()).times();
+    ASSERT_EQ(times.size(), 5u);
+    auto const endFolder = times.back();
+    auto const endParticles = dem::vtkio::readParticles(endFolder.path / "particles.vtp");
+    auto const endContacts = dem::vtkio::readContacts(endFolder.path / "contacts.vtp");
+    ASSERT_TRUE(endContacts.rolling);
+    ASSERT_GT(endContacts.size(), 20);
+    int torques = 0, touching = 0;  // over the written time folders
+    for (std::size_t t = 1; t < times.size(); ++t) {
+        auto const contacts = dem::vtkio::readContacts(times[t].path / "contacts.vtp");
+        ASSERT_TRUE(contacts.rolling);
+        for (dem::Index k = 0; k < contacts.size(); ++k) {
+            torques += contacts.rollingTorque.col(k).norm() > 0.0 ? 1 : 0;
+            touching += contacts.tangentialSpring.col(k).norm() > 0.0 ? 1 : 0;
+        }
+    }
+    // A falling, bouncing scene: few grains touch at a write (5 seen over the 4 folders, the rest of
+    // the pairs are bridges held apart), each with its torque.
+    std::printf("[ measured ] in the 4 time folders: %d pairs touching, %d with a rolling torque\n", touching, torques);
+    EXPECT_EQ(torques, touching);
+    EXPECT_GE(torques, 3);
+
+    TemporaryCase restarted("rollingRestart");
+    for (char const* part : {"system", "constant"}) fs::copy(whole.path() / part, restarted.path() / part, fs::copy_options::recursive);
+    fs::copy(times[2].path, restarted.path() / times[2].name, fs::copy_options::recursive);
+    auto const rr = runApplication("wetFlowSolver", "-case " + restarted.path().string() + " -quiet");
+    ASSERT_EQ(rr.status, 0) << rr.output;
+    auto const p = dem::vtkio::readParticles(restarted.path() / endFolder.name / "particles.vtp");
+    auto const c = dem::vtkio::readContacts(restarted.path() / endFolder.name / "contacts.vtp");
+    EXPECT_TRUE(matricesBitEqual(p.particles.position, endParticles.particles.position, "position"));
+    EXPECT_TRUE(matricesBitEqual(p.particles.angularVelocity, endParticles.particles.angularVelocity, "angularVelocity"));
+    EXPECT_TRUE(matricesBitEqual(p.particles.torque, endParticles.particles.torque, "torque"));
+    ASSERT_EQ(c.ids, endContacts.ids);
+    EXPECT_TRUE(matricesBitEqual(c.tangentialSpring, endContacts.tangentialSpring, "tangentialSpring"));
+    EXPECT_TRUE(matricesBitEqual(c.rollingTorque, endContacts.rollingTorque, "rollingTorque"));
+
+    // The same scene without rolling resistance ends elsewhere.
+    TemporaryCase free("rollingFree");
+    writeWetScene(free.path(), 7);
+    ASSERT_EQ(runApplication("wetFlowSolver", "-case " + free.path().string() + " -quiet").status, 0);
+    auto const q = dem::vtkio::readParticles(free.path() / endFolder.name / "particles.vtp");
+    EXPECT_GT((q.particles.angularVelocity - endParticles.particles.angularVelocity).cwiseAbs().maxCoeff(), 1.0);
 }
 
 TEST(WetFlowSolver, PerturbStartsAnotherRealizationOfTheSameFlow) {

@@ -24,20 +24,11 @@ constexpr double wallRadius = 1.0;    // [m]
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
-/// The 0.8 mm sphere (index 0) resting at gap 0 on top of the fixed 1 m grain (index 1), at rest,
-/// gravity tilted by alpha. With `locked`, its rotation is locked (1/I = 0, so w stays 0).
+/// The 0.8 mm sphere on the 1 m grain, gravity tilted by alpha. With `locked`, its rotation is
+/// locked (1/I = 0, so w stays 0).
 solver::Scene sphereOnIncline(double alphaDegrees, bool locked) {
-    solver::Scene scene;
-    auto& p = scene.particles;
-    p.resize(2);
-    p.id = {1, 2};
-    p.radius << smallDiameter / 2, wallRadius;
-    p.fixed = {0, 1};
-    p.position.col(1) << 0, 0, -wallRadius;
-    p.position.col(0) << 0, 0, p.radius[0];  // touching at the wall's top: gap 0 up to round-off
-    p.setDensity(rho);
-    if (locked) p.invInertia[0] = 0.0;
-    scene.gravity = boundary::Gravity::inclined(g, alphaDegrees);
+    solver::Scene scene = sphereOnWall(alphaDegrees, wallRadius);
+    if (locked) scene.particles.invInertia[0] = 0.0;
     return scene;
 }
 
@@ -54,21 +45,11 @@ Run slide(double alphaDegrees, bool locked, double t1, double t2) {
     auto& p = scene.particles;
     solver::TimeLoop<contact::DryContact> loop(dryLaw(), runControl(dt0), scene);
     auto const n1 = static_cast<long>(std::lround(t1 / dt0)), n2 = static_cast<long>(std::lround(t2 / dt0));
-    pairloop::PairForceRecord record;
     Run r{};
-    double v1 = 0.0, x1 = 0.0;
-    for (long n = 1; n <= n2; ++n) {
-        bool const recordNow = n > n1 && n % 16 == 0;
-        loop.advance(recordNow ? &record : nullptr);
-        if (n == n1) {
-            v1 = p.velocity(0, 0);
-            x1 = p.position(0, 0);
-        }
-        if (recordNow) {
-            EXPECT_GT(record.normalForce[0], 0.0) << "the sphere must stay in contact";
-            r.worstCapRatio = std::max(r.worstCapRatio, record.tangentialForce[0].norm() / (mu * record.normalForce[0]));
-        }
-    }
+    auto const [v1, x1] = advanceSampling(loop, p, n1, n2, [&](pairloop::PairForceRecord const& record) {
+        EXPECT_GT(record.normalForce[0], 0.0) << "the sphere must stay in contact";
+        r.worstCapRatio = std::max(r.worstCapRatio, record.tangentialForce[0].norm() / (mu * record.normalForce[0]));
+    });
     r.acceleration = (p.velocity(0, 0) - v1) / (static_cast<double>(n2 - n1) * dt0);
     r.speedChange = std::abs(p.velocity(0, 0) - v1);
     r.drift = std::abs(p.position(0, 0) - x1);

@@ -85,6 +85,42 @@ inline void bond(solver::Scene& scene) {
     scene.history.bridge[0] = 1;
 }
 
+/// A 0.8 mm sphere (index 0) at rest on a flat frictional wall: a fixed grain of radius
+/// `wallRadius` (index 1) under it, touching at its top (gap 0 up to round-off), the incline
+/// made by tilting gravity by alpha (boundary::Gravity::inclined: the incline normal is z).
+inline solver::Scene sphereOnWall(double alphaDegrees, double wallRadius) {
+    solver::Scene scene;
+    auto& p = scene.particles;
+    p.resize(2);
+    p.id = {1, 2};
+    p.radius << smallDiameter / 2, wallRadius;
+    p.fixed = {0, 1};
+    p.position.col(1) << 0, 0, -wallRadius;
+    p.position.col(0) << 0, 0, p.radius[0];
+    p.setDensity(rho);
+    scene.gravity = boundary::Gravity::inclined(9.81, alphaDegrees);
+    return scene;
+}
+
+/// Advances `loop` (over `p`) from step 1 to step n2, recording the pair forces every 16th step
+/// after n1 and handing them to sample(record); returns grain 0's downhill velocity and position
+/// (x) at step n1.
+struct DownhillAt {
+    double velocity, position;
+};
+template <class Loop, class Sample>
+DownhillAt advanceSampling(Loop& loop, ParticleArrays const& p, long n1, long n2, Sample&& sample) {
+    pairloop::PairForceRecord record;
+    DownhillAt at{0.0, 0.0};
+    for (long n = 1; n <= n2; ++n) {
+        bool const recordNow = n > n1 && n % 16 == 0;
+        loop.advance(recordNow ? &record : nullptr);
+        if (n == n1) at = {p.velocity(0, 0), p.position(0, 0)};
+        if (recordNow) sample(record);
+    }
+    return at;
+}
+
 inline solver::RunControl runControl(double dt, integrate::DampingVelocity damping = integrate::DampingVelocity::predicted) {
     solver::RunControl control;
     control.deltaT = dt;

@@ -49,24 +49,31 @@ PairLoopStatistics pairRowsOnePass(Law const& law, detail::Rows const& r, typena
             auto const kinematics = contact::pairKinematics(geometry, velocity.col(i), velocity.col(j),
                                                             angularVelocity.col(i), angularVelocity.col(j));
             contact::PairForce const f = [&] {
-                if constexpr (Law::constantColumns > 0) {
-                    if (constants != nullptr) return law(geometry, kinematics, state, dt, constants[k]);
+                if constexpr (Law::hasRolling) {
+                    auto& rolling = list.rollingTorques()[static_cast<std::size_t>(k)];
+                    if (constants != nullptr) return law(geometry, kinematics, state, rolling, dt, constants[k]);
+                    return law(geometry, kinematics, state, rolling, dt);
+                } else {
+                    if constexpr (Law::constantColumns > 0) {
+                        if (constants != nullptr) return law(geometry, kinematics, state, dt, constants[k]);
+                    }
+                    return law(geometry, kinematics, state, dt);
                 }
-                return law(geometry, kinematics, state, dt);
             }();
             Eigen::Vector3d const fij = f.normal * geometry.normal + f.tangential;
             Eigen::Vector3d const turn = geometry.normal.cross(f.tangential);  // tau_i = -a_i n x f_t
             forceI += fij;
             torqueI -= geometry.armI() * turn;
+            torqueI += f.rollingTorque;  // M on i, -M on j (zero without rolling resistance)
             double const armJ = geometry.armJ();
             double* const fj = j < directEnd ? force + 3 * j : spillForce + 3 * (j - directEnd);
             double* const tj = j < directEnd ? torque + 3 * j : spillTorque + 3 * (j - directEnd);
             fj[0] -= fij.x();
             fj[1] -= fij.y();
             fj[2] -= fij.z();
-            tj[0] -= armJ * turn.x();
-            tj[1] -= armJ * turn.y();
-            tj[2] -= armJ * turn.z();
+            tj[0] -= armJ * turn.x() + f.rollingTorque.x();
+            tj[1] -= armJ * turn.y() + f.rollingTorque.y();
+            tj[2] -= armJ * turn.z() + f.rollingTorque.z();
             if (geometry.gap < 0.0) stats.addOverlap(-geometry.gap, std::min(ri, rj), i, j);
             if (record != nullptr) {
                 record->normalForce[static_cast<std::size_t>(k)] = f.normal;

@@ -7,6 +7,7 @@
 
 #include "dem/contact/Laws.hpp"
 #include "dem/contact/cohesion/WillettCapillary.hpp"
+#include "dem/contact/rolling/ElasticPlasticRolling.hpp"
 #include "dem/neighbour/VerletList.hpp"
 #include "dem/pairloop/PairLoop.hpp"
 
@@ -16,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <type_traits>
@@ -45,6 +47,7 @@ Law paperLaw() {
         law.cohesion.ruptureDistance = contact::RichefeuCapillary::ruptureDistanceOf(1.214e-12, 0.0);
     }
     if constexpr (Law::hasViscous) law.viscous = {0.2, 1.0667e-6};
+    if constexpr (Law::hasRolling) law.rolling.friction = 0.1;
     return law;
 }
 
@@ -52,6 +55,12 @@ using HertzMindlinWet = contact::ContactLaw<contact::HertzSpringDashpot, contact
                                             contact::BridgeViscous>;
 using WillettWet = contact::ContactLaw<contact::LinearSpringDashpot, contact::CoulombSpringDashpot, contact::WillettCapillary,
                                        contact::BridgeViscous>;
+using RollingDry = contact::ContactLaw<contact::LinearSpringDashpot, contact::CoulombSpringDashpot, contact::NoCohesion,
+                                       contact::NoViscous, contact::ElasticPlasticRolling>;
+using RollingWet = contact::ContactLaw<contact::LinearSpringDashpot, contact::CoulombSpringDashpot, contact::RichefeuCapillary,
+                                       contact::BridgeViscous, contact::ElasticPlasticRolling>;
+using RollingHertzMindlin = contact::ContactLaw<contact::HertzSpringDashpot, contact::MindlinSpringDashpot, contact::NoCohesion,
+                                                contact::NoViscous, contact::ElasticPlasticRolling>;
 
 /// Smaller and faster than the threads test's lattice: some contacts slide.
 void makeScene(ParticleArrays& p, Box& box, unsigned seed, double smallFraction) {
@@ -73,6 +82,8 @@ template <class Law>
 struct Oracle {
     Law law;
     std::map<std::pair<Index, Index>, contact::PairState> states;
+    std::map<std::pair<Index, Index>, Eigen::Vector3d> rolling;  ///< the rolling torque on i (a law with rolling resistance)
+    std::map<std::pair<Index, Index>, double> contactForce;       ///< f_contact of the last evaluation
 
     void evaluate(ParticleArrays& p, Box const& box, double dt) {
         for (Index i = 0; i < p.size(); ++i) {
@@ -90,13 +101,21 @@ struct Oracle {
                 contact::PairGeometry const g{d / distance, distance - (p.radius[i] + p.radius[j]), p.radius[i], p.radius[j]};
                 auto const k = contact::pairKinematics(g, p.velocity.col(i), p.velocity.col(j), p.angularVelocity.col(i),
                                                        p.angularVelocity.col(j));
-                contact::PairForce const f = law(g, k, s, dt);
+                contact::PairForce const f = [&] {
+                    if constexpr (Law::hasRolling) {
+                        auto [at, _] = rolling.try_emplace({i, j}, Eigen::Vector3d::Zero());
+                        return law(g, k, s, at->second, dt);
+                    } else {
+                        return law(g, k, s, dt);
+                    }
+                }();
+                contactForce[{i, j}] = f.contactForce;
                 Eigen::Vector3d const fij = f.normal * g.normal + f.tangential;
                 Eigen::Vector3d const turn = g.normal.cross(f.tangential);
                 p.force.col(i) += fij;
                 p.force.col(j) -= fij;
-                p.torque.col(i) -= g.armI() * turn;
-                p.torque.col(j) -= g.armJ() * turn;
+                p.torque.col(i) += f.rollingTorque - g.armI() * turn;
+                p.torque.col(j) -= f.rollingTorque + g.armJ() * turn;
             }
         }
     }
@@ -113,6 +132,7 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
     oracleGrains = loopGrains;
     Law const law = paperLaw<Law>();
     neighbour::VerletList list(law.reach(), 0.3e-3);
+    list.keepRollingTorques(Law::hasRolling);
     list.setThreads(threads);  // row blocks, each thread's forces on later rows through its spill
     list.build(loopGrains, box);
     ASSERT_EQ(list.threadCount(), threads);
@@ -136,9 +156,9 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
     }
     std::vector<typename Law::PairConstants> constants(list.pairCount());
     pairloop::fillPairConstants(law, list, loopGrains, constants, 0, loopGrains.size());
-    Oracle<Law> oracle{law, {}};
+    Oracle<Law> oracle{law, {}, {}, {}};
     double const dt = 1e-6;  // long steps: springs grow past the cap, gaps open past the reach
-    std::size_t contacts = 0, sliding = 0, bridgedApart = 0;
+    std::size_t contacts = 0, sliding = 0, bridgedApart = 0, rollingOnCap = 0, rollingBelowCap = 0;
     for (int e = 0; e < 30; ++e) {
         loopGrains.clearForces();
         oracleGrains.clearForces();
@@ -196,6 +216,28 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
                 sliding += springForce > 0.9 * law.tangential.friction * normalForce ? 1 : 0;
             }
             if (s.bridge != 0 && s.contact == 0) ++bridgedApart;
+            if constexpr (Law::hasRolling) {
+                // The rolling torque as the oracle's, and within its cap mu_r R* f_contact.
+                // The rolling torque of a pair in contact as the oracle's and within its cap mu_r R* f_contact
+                // (this evaluation's contact force; count those on it); none on a bridged pair apart. A
+                // pair that left the list's reach keeps what it had, unread (the contact flag says so).
+                Eigen::Vector3d const& m = list.rollingTorques()[k];
+                if (s.contact != 0) {
+                    Eigen::Vector3d const expected = oracle.rolling[{i, j}];
+                    EXPECT_LE((m - expected).norm(), 1e-10 * expected.norm())
+                        << i << " " << j << ": " << m.transpose() << " against " << expected.transpose();
+                    double const limit = law.rolling.friction *
+                                         contact::ElasticPlasticRolling::reducedRadius(loopGrains.radius[i], loopGrains.radius[j]) *
+                                         oracle.contactForce[{i, j}];
+                    // The oracle's f_contact (k_n h - gamma_n dg/dt, which cancels where a contact opens) is the
+                    // loop's to about 1e-11 (seen), so the cap holds to 1e-10 here; the law's own cap, exact to
+                    // rounding, is tested on one pair (RollingResistanceTest).
+                    EXPECT_LE(m.norm(), limit * (1.0 + 1e-10)) << i << " " << j << ": |M| / cap - 1 = " << m.norm() / limit - 1.0;
+                    (m.norm() > limit * (1.0 - 1e-9) ? rollingOnCap : rollingBelowCap) += 1;
+                } else if (s.active()) {
+                    EXPECT_EQ(m.norm(), 0.0) << "a bridged pair apart keeps no rolling torque " << i << " " << j;
+                }
+            }
         });
         std::size_t oracleActive = 0;
         for (auto const& [key, s] : oracle.states) oracleActive += s.active() ? 1 : 0;
@@ -212,6 +254,11 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
     EXPECT_GT(sliding, 10u);
     if constexpr (Law::hasCohesion) {
         EXPECT_GT(bridgedApart, 10u);
+    }
+    if constexpr (Law::hasRolling) {
+        std::printf("[ measured ] rolling torques: %zu evaluations on the cap, %zu below it\n", rollingOnCap, rollingBelowCap);
+        EXPECT_GT(rollingOnCap, 10u);
+        EXPECT_GT(rollingBelowCap, 10u);
     }
 }
 
@@ -240,6 +287,10 @@ TEST(PairLoopOracle, HertzMindlinLoopWithoutConstantsMatchesOnePairAtATime) {
 TEST(PairLoopOracle, WetHertzMindlinLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<HertzMindlinWet>(true, 17, 3); }
 TEST(PairLoopOracle, WillettLoopMatchesOnePairAtATime) { compareWithOracle<WillettWet>(true, 18); }
 TEST(PairLoopOracle, WillettLoopBatchedWithoutConstantsMatchesOnePairAtATime) { compareWithOracle<WillettWet>(false, 19, 1, Loop::batched); }
+TEST(PairLoopOracle, RollingLoopMatchesOnePairAtATime) { compareWithOracle<RollingDry>(false, 20); }
+TEST(PairLoopOracle, RollingLoopOnePairAtATimeMatchesOnePairAtATime) { compareWithOracle<RollingDry>(false, 21, 1, Loop::onePass); }
+TEST(PairLoopOracle, WetRollingLoopOnThreeThreadsMatchesOnePairAtATime) { compareWithOracle<RollingWet>(true, 22, 3); }
+TEST(PairLoopOracle, RollingHertzMindlinLoopMatchesOnePairAtATime) { compareWithOracle<RollingHertzMindlin>(true, 23); }
 
 #ifdef DEM_PAIR_SCAN_AVX2
 // The AVX2 scan's compression (no compressing store there): for each of the 16 masks of 4 lanes,

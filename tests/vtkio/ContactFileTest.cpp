@@ -15,6 +15,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <random>
 #include <regex>
 #include <stdexcept>
 
@@ -61,6 +62,31 @@ TEST_P(ContactRoundTrip, KeepsEveryValueBitForBit) {
     EXPECT_EQ(frame.info.time, someFrame.time);
     EXPECT_EQ(frame.info.step, someFrame.step);
     EXPECT_EQ(readContacts(folder / "contacts.vtp").ids, c.ids);
+}
+
+TEST_P(ContactRoundTrip, KeepsTheRollingTorquesOfALawWithRollingResistance) {
+    // rollingTorque is written where the law keeps one (ContactArrays::rolling) and read back bit
+    // for bit; a file without it (every other law) reads as no rolling history.
+    ScratchFolder folder;
+    ParticleArrays const p = test::randomParticles(grainCount, 13);
+    ContactArrays c = test::randomContacts(p, pairCount, 14);
+    writeContacts(folder / "plain.vtp", c, p, Box{}, someFrame, GetParam());
+    EXPECT_EQ(readWithVtk(folder / "plain.vtp")->GetCellData()->GetArray("rollingTorque"), nullptr);
+    ContactArrays const plain = readContactsFrame(folder / "plain.vtp").contacts;
+    EXPECT_FALSE(plain.rolling);
+    EXPECT_EQ(plain.rollingTorque.cwiseAbs().maxCoeff(), 0.0);
+
+    std::mt19937_64 rng(15);
+    c.rolling = true;
+    for (Index k = 0; k < pairCount; ++k) {
+        for (int e = 0; e < 3; ++e) c.rollingTorque(e, k) = test::anyFiniteDouble(rng);
+    }
+    writeContacts(folder / "contacts.vtp", c, p, Box{}, someFrame, GetParam());
+    ContactArrays const d = readContactsFrame(folder / "contacts.vtp").contacts;
+    ASSERT_TRUE(d.rolling);
+    for (Index k = 0; k < pairCount; ++k) {
+        for (int e = 0; e < 3; ++e) EXPECT_TRUE(sameBits(d.rollingTorque(e, k), c.rollingTorque(e, k))) << k;
+    }
 }
 
 TEST_P(ContactRoundTrip, KeepsAnEmptySet) {

@@ -68,9 +68,12 @@ GranularProperties readGranularProperties(caseio::CaseDirectory const& run, std:
     } else {
         for (char const* key : {"kt", "gammaT"}) unused(key);
     }
+    g.rollingModel = d.choiceOr("rollingModel", "none", registeredNames(rollingModels));
+    if (g.rollingModel == "none") unused("rollingFriction");
+    else g.rollingFriction = d.scalar("rollingFriction", Range::positive());
     if (!ignored.empty()) {
-        log << d.name() << ": normalModel " << g.normalModel << ", tangentialModel " << g.tangentialModel << ": ignoring " << ignored
-            << "\n";
+        log << d.name() << ": normalModel " << g.normalModel << ", tangentialModel " << g.tangentialModel << ", rollingModel "
+            << g.rollingModel << ": ignoring " << ignored << "\n";
     }
     d.warnUnknown(log);
     return g;

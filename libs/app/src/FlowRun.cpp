@@ -385,7 +385,9 @@ FlowStart prepareStart(caseio::CaseDirectory const& run, caseio::CaseDirectory c
         log << "Dry contacts (model none): the kernel has no capillary code\n";
     }
     log << "Contact law: normalModel " << granular.normalModel << ", tangentialModel " << granular.tangentialModel
-        << ", capillary model " << capillary.model << (capillary.wet() && capillary.viscosity > 0.0 ? " with its viscous force" : "")
+        << ", rollingModel " << granular.rollingModel;
+    if (granular.rollingModel != "none") log << " (mu_r = " << granular.rollingFriction << ")";
+    log << ", capillary model " << capillary.model << (capillary.wet() && capillary.viscosity > 0.0 ? " with its viscous force" : "")
         << "\n";
     log << "Damping velocity: "
         << (control.dampingVelocity == integrate::DampingVelocity::predicted ? "predicted (v_{n+1/2} + dt/2 F_n/m)"
@@ -451,9 +453,9 @@ void getBytes(std::string const& in, std::size_t& at, T* data, std::size_t count
 std::string packScene(solver::Scene const& scene) {
     auto const& p = scene.particles;
     auto const& h = scene.history;
-    std::int64_t const header[2] = {p.size(), h.size()};
+    std::int64_t const header[3] = {p.size(), h.size(), h.rolling ? 1 : 0};
     std::string out;
-    putBytes(out, header, 2);
+    putBytes(out, header, 3);
     for (Eigen::Matrix3Xd const* m : {&p.position, &p.velocity, &p.angularVelocity, &p.force, &p.torque}) {
         putBytes(out, m->data(), static_cast<std::size_t>(m->size()));
     }
@@ -465,13 +467,14 @@ std::string packScene(solver::Scene const& scene) {
     putBytes(out, h.tangentialForce.data(), static_cast<std::size_t>(h.tangentialForce.size()));
     putBytes(out, h.tangentialSpring.data(), static_cast<std::size_t>(h.tangentialSpring.size()));
     putBytes(out, h.bridge.data(), h.bridge.size());
+    putBytes(out, h.rollingTorque.data(), static_cast<std::size_t>(h.rollingTorque.size()));
     return out;
 }
 
 void appendScene(std::string const& in, solver::Scene& into) {
     std::size_t at = 0;
-    std::int64_t header[2];
-    getBytes(in, at, header, 2);
+    std::int64_t header[3];
+    getBytes(in, at, header, 3);
     auto& p = into.particles;
     auto& h = into.history;
     Index const n0 = p.size(), n = header[0], m0 = h.size(), m = header[1];
@@ -501,6 +504,9 @@ void appendScene(std::string const& in, solver::Scene& into) {
     getBytes(in, at, h.tangentialSpring.data() + 3 * m0, static_cast<std::size_t>(3 * m));
     std::copy(old.bridge.begin(), old.bridge.end(), h.bridge.begin());
     getBytes(in, at, h.bridge.data() + m0, static_cast<std::size_t>(m));
+    h.rollingTorque.leftCols(m0) = old.rollingTorque;
+    getBytes(in, at, h.rollingTorque.data() + 3 * m0, static_cast<std::size_t>(3 * m));
+    if (header[2] != 0) h.rolling = true;
 }
 
 /// The subdomain's own grains and the pairs it owns (solver::ownsPair) of a frame of its arrays.

@@ -148,6 +148,8 @@ void copyPair(ContactArrays const& from, Index i, ContactArrays& to, Index j) {
     to.tangentialForce.col(j) = from.tangentialForce.col(i);
     to.tangentialSpring.col(j) = from.tangentialSpring.col(i);
     to.bridge[static_cast<std::size_t>(j)] = from.bridge[static_cast<std::size_t>(i)];
+    to.rollingTorque.col(j) = from.rollingTorque.col(i);
+    if (from.rolling) to.rolling = true;
 }
 
 TimeFolderWriter::TimeFolderWriter(caseio::CaseDirectory const& run, ControlSettings const& control)

@@ -42,20 +42,24 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
         std::string name;
         double mass;
         double radiusI, radiusJ;
+        double inverseInertia;  ///< 1/I_i + 1/I_j [1/(kg m^2)], for the rolling spring
     };
     std::vector<Candidate> candidates;
     double const ms = p.mass[small], ml = p.mass[large];
     double const rs = p.radius[small], rl = p.radius[large];
+    double const is = p.invInertia[small], il = p.invInertia[large];
     auto mm = [](double r) { return 2e3 * r; };
-    candidates.push_back({format("small-small (%.3g mm)", mm(rs)), ms / 2, rs, rs});
+    candidates.push_back({format("small-small (%.3g mm)", mm(rs)), ms / 2, rs, rs, 2.0 * is});
     if (large != small && p.mass[large] > p.mass[small] * (1 + 1e-9)) {
-        candidates.push_back({format("small-large (%.3g, %.3g mm)", mm(rs), mm(rl)), ms * ml / (ms + ml), rs, rl});
-        candidates.push_back({format("large-large (%.3g mm)", mm(rl)), ml / 2, rl, rl});
+        candidates.push_back({format("small-large (%.3g, %.3g mm)", mm(rs), mm(rl)), ms * ml / (ms + ml), rs, rl, is + il});
+        candidates.push_back({format("large-large (%.3g mm)", mm(rl)), ml / 2, rl, rl, 2.0 * il});
     }
     if (fixedGrain >= 0) {
         double const rf = p.radius[fixedGrain];
-        candidates.push_back({format("small on fixed (%.3g on %.3g mm)", mm(rs), mm(rf)), ms, rs, rf});
+        candidates.push_back({format("small on fixed (%.3g on %.3g mm)", mm(rs), mm(rf)), ms, rs, rf, is});
     }
+    bool const rolling = g.rollingModel != "none";
+    std::string rollingLine;
 
     report.smallestContactTime = std::numeric_limits<double>::infinity();
     report.bindingLimit = std::numeric_limits<double>::infinity();
@@ -98,12 +102,21 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
             lubrication = 1.5 * std::numbers::pi * cand.radiusI * cand.radiusJ * c.viscosity / c.roughness;
         }
         auto const limits = contact::StabilityLimits::of(kn, gammaN, kt, gammaT, cand.mass, lubrication);
-        double const limitValues[5] = {limits.undampedSpring, limits.dampedNormal, limits.normalDashpot, limits.tangential,
-                                       limits.lubrication};
-        char const* limitNames[5] = {"undamped spring 2/omega0", "damped normal spring-dashpot", "normal dashpot 2m/gammaN",
-                                     "tangential spring-dashpot with rotation", "bridge lubrication at contact"};
+        // The rolling spring k_r = k_t R*^2 on the two grains' rotations, undamped: 2 / omega_r,
+        // omega_r^2 = k_r (1/I_i + 1/I_j) (docs/physics.md 3.4).
+        double rollingLimit = std::numeric_limits<double>::infinity();
+        if (rolling) {
+            double const reduced = contact::ElasticPlasticRolling::reducedRadius(cand.radiusI, cand.radiusJ);
+            rollingLimit = 2.0 / std::sqrt(kt * reduced * reduced * cand.inverseInertia);
+            rollingLine += format(" %.3f", dt / rollingLimit) + " (" + cand.name + ")";
+        }
+        double const limitValues[6] = {limits.undampedSpring, limits.dampedNormal, limits.normalDashpot, limits.tangential,
+                                       limits.lubrication, rollingLimit};
+        char const* limitNames[6] = {"undamped spring 2/omega0", "damped normal spring-dashpot", "normal dashpot 2m/gammaN",
+                                     "tangential spring-dashpot with rotation", "bridge lubrication at contact",
+                                     "rolling spring 2/omega_r"};
         int worst = 0;
-        for (int k = 1; k < 5; ++k) {
+        for (int k = 1; k < 6; ++k) {
             if (limitValues[k] < limitValues[worst]) worst = k;
         }
         PairStability ps{cand.name, cand.mass, collision.contactTimeClamped, collision.restitutionClamped,
@@ -129,6 +142,10 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
         log << line;
     }
     log << "  (columns spring..lubric.: dt over each limit; a ratio above 1 is unstable)\n";
+    if (rolling) {
+        log << "Rolling resistance " << g.rollingModel << " (mu_r = " << g.rollingFriction
+            << ", k_r = k_t R*^2): dt over the rolling spring's limit 2/omega_r:" << rollingLine << "\n";
+    }
     if (std::isfinite(report.smallestContactTime)) {
         std::snprintf(line, sizeof line,
                       "Smallest collision time %.4g s: dt/t_c = %.4f (%.1f steps per contact); binding limit %.4g s, dt at %.3f of it\n",

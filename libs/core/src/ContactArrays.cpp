@@ -9,11 +9,13 @@ void ContactArrays::resize(Index n) {
     normalForce.conservativeResize(cols);
     tangentialForce.conservativeResize(3, cols);
     tangentialSpring.conservativeResize(3, cols);
+    rollingTorque.conservativeResize(3, cols);
     bridge.resize(static_cast<std::size_t>(n), 0);
     if (cols > old) {
         normalForce.tail(cols - old).setZero();
         tangentialForce.rightCols(cols - old).setZero();
         tangentialSpring.rightCols(cols - old).setZero();
+        rollingTorque.rightCols(cols - old).setZero();
     }
 }
 

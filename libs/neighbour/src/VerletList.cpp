@@ -12,12 +12,16 @@
 namespace dem::neighbour {
 
 namespace {
-/// The tangential spring is a vector seen from the pair's first grain (the row grain i): seen from
-/// the other grain it is the opposite, since v_t and f_t change sign with the order of the pair.
-/// The carry-over map keeps every state as seen from the lower id; this turns a state seen from
-/// idI (paired with idJ) into that form and back (the operation is its own inverse).
-contact::PairState fromLowerId(contact::PairState s, GrainId idI, GrainId idJ) {
-    if (idI > idJ) s.tangentialSpring = -s.tangentialSpring;
+/// The tangential spring and the rolling torque are vectors seen from the pair's first grain (the
+/// row grain i): seen from the other grain they are the opposite, since v_t, f_t and w_i - w_j
+/// change sign with the order of the pair. The carry-over map keeps every state as seen from the
+/// lower id; this turns a state seen from idI (paired with idJ) into that form and back (the
+/// operation is its own inverse).
+VerletList::Carried fromLowerId(VerletList::Carried s, GrainId idI, GrainId idJ) {
+    if (idI > idJ) {
+        s.state.tangentialSpring = -s.state.tangentialSpring;
+        s.rollingTorque = -s.rollingTorque;
+    }
     return s;
 }
 }  // namespace
@@ -35,23 +39,26 @@ std::vector<PairHistory> VerletList::historyOf(ContactArrays const& contacts, bo
         contact::PairState s;
         s.tangentialSpring = contacts.tangentialSpring.col(k);
         s.bridge = bridges ? contacts.bridge[static_cast<std::size_t>(k)] : 0;
-        s.contact = s.tangentialSpring.squaredNorm() > 0.0 ? 1 : 0;
-        out.push_back({PairKey(ids[0], ids[1]), fromLowerId(s, ids[0], ids[1])});  // spring given as seen from ids[0]
+        Eigen::Vector3d const rolling = contacts.rolling ? Eigen::Vector3d(contacts.rollingTorque.col(k)) : Eigen::Vector3d::Zero();
+        s.contact = s.tangentialSpring.squaredNorm() > 0.0 || rolling.squaredNorm() > 0.0 ? 1 : 0;
+        auto const c = fromLowerId({s, rolling}, ids[0], ids[1]);  // given as seen from ids[0]
+        out.push_back({PairKey(ids[0], ids[1]), c.state, c.rollingTorque});
     }
     return out;
 }
 
 void VerletList::seedHistory(ContactArrays const& contacts, bool bridges) {
-    for (auto const& h : historyOf(contacts, bridges)) seeded_[h.key] = h.state;
+    for (auto const& h : historyOf(contacts, bridges)) seeded_[h.key] = {h.state, h.rollingTorque};
 }
 
 void VerletList::replaceHistory(std::vector<PairHistory> const& history) {
     offsets_.clear();
     neighbours_.clear();
     states_.clear();
+    rolling_.clear();
     builtIds_.clear();
     seeded_.clear();
-    for (auto const& h : history) seeded_[h.key] = h.state;  // seen from the lower id, as the map keeps them
+    for (auto const& h : history) seeded_[h.key] = {h.state, h.rollingTorque};  // seen from the lower id, as the map keeps them
 }
 
 void VerletList::build(ParticleArrays const& p, Box const& box) { buildFrom(p, box, nullptr); }
@@ -63,9 +70,12 @@ void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<
     // ones; else (a restart's seeds, grains added or removed) through the map by grain ids.
     std::vector<std::int32_t> oldOffsets = std::move(offsets_), oldNeighbours = std::move(neighbours_);
     std::vector<contact::PairState> oldStates = std::move(states_);
+    std::vector<Eigen::Vector3d> oldRolling = std::move(rolling_);
     offsets_ = {};
     neighbours_ = {};
     states_ = {};
+    rolling_ = {};
+    auto const rollingAt = [&](std::size_t k) { return keepRolling_ && k < oldRolling.size() ? oldRolling[k] : Eigen::Vector3d::Zero(); };
     bool direct = seeded_.empty() && static_cast<Index>(builtIds_.size()) == n && static_cast<Index>(oldOffsets.size()) == n + 1;
     for (Index k = 0; direct && k < n; ++k) {
         direct = builtIds_[static_cast<std::size_t>(order != nullptr ? (*order)[static_cast<std::size_t>(k)] : k)] ==
@@ -77,12 +87,12 @@ void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<
                 auto const& s = oldStates[static_cast<std::size_t>(k)];
                 if (!s.active()) continue;
                 GrainId const idI = builtIds_[i], idJ = builtIds_[static_cast<std::size_t>(oldNeighbours[static_cast<std::size_t>(k)])];
-                seeded_[PairKey(idI, idJ)] = fromLowerId(s, idI, idJ);
+                seeded_[PairKey(idI, idJ)] = fromLowerId(Carried{s, rollingAt(static_cast<std::size_t>(k))}, idI, idJ);
             }
         }
     }
     // The state an active pair (i, j) had before this build, seen from i; nullopt for none.
-    auto const carried = [&](Index i, Index j) -> std::optional<contact::PairState> {
+    auto const carried = [&](Index i, Index j) -> std::optional<Carried> {
         if (direct) {
             Index const a = order != nullptr ? (*order)[static_cast<std::size_t>(i)] : i;
             Index const b = order != nullptr ? (*order)[static_cast<std::size_t>(j)] : j;
@@ -91,10 +101,9 @@ void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<
             auto const last = oldNeighbours.begin() + oldOffsets[static_cast<std::size_t>(row) + 1];
             auto const at = std::lower_bound(first, last, static_cast<std::int32_t>(std::max(a, b)));
             if (at == last || *at != std::max(a, b)) return std::nullopt;
-            contact::PairState s = oldStates[static_cast<std::size_t>(at - oldNeighbours.begin())];
-            if (!s.active()) return std::nullopt;
-            if (a > b) s.tangentialSpring = -s.tangentialSpring;  // the old row grain is j
-            return s;
+            auto const k = static_cast<std::size_t>(at - oldNeighbours.begin());
+            if (!oldStates[k].active()) return std::nullopt;
+            return fromLowerId({oldStates[k], rollingAt(k)}, a, b);  // turned round where the old row grain is j
         }
         if (seeded_.empty()) return std::nullopt;
         GrainId const idI = p.id[static_cast<std::size_t>(i)], idJ = p.id[static_cast<std::size_t>(j)];
@@ -148,7 +157,7 @@ void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<
                     bool listed = d2 < near * near;
                     if (!listed && d2 < far * far) {
                         auto const s0 = carried(i, j);
-                        listed = s0 && s0->bridge != 0;
+                        listed = s0 && s0->state.bridge != 0;
                     }
                     if (listed) out.push_back(j);
                 }
@@ -166,7 +175,10 @@ void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<
             std::fill(rows_.begin() + b, rows_.begin() + e, static_cast<std::int32_t>(i));
 #endif
             for (auto k = b; k < e; ++k) {
-                if (auto const s = carried(i, neighbours_[static_cast<std::size_t>(k)])) states_[static_cast<std::size_t>(k)] = *s;
+                if (auto const s = carried(i, neighbours_[static_cast<std::size_t>(k)])) {
+                    states_[static_cast<std::size_t>(k)] = s->state;
+                    if (keepRolling_) rolling_[static_cast<std::size_t>(k)] = s->rollingTorque;
+                }
             }
         }
     };
@@ -186,6 +198,7 @@ void VerletList::buildFrom(ParticleArrays const& p, Box const& box, std::vector<
         for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) offsets_[i + 1] += offsets_[i];
         neighbours_.resize(static_cast<std::size_t>(offsets_.back()));
         states_.assign(neighbours_.size(), contact::PairState{});
+        if (keepRolling_) rolling_.assign(neighbours_.size(), Eigen::Vector3d::Zero());
 #ifdef DEM_PAIR_SCAN_ROWS
         rows_.resize(neighbours_.size());
 #else

@@ -37,6 +37,7 @@ struct GrainRecord {
 struct PairRecord {
     std::int64_t lo, hi;
     double spring[3];
+    double rolling[3];  ///< the rolling torque (zero for laws without rolling resistance)
     std::uint8_t bridge, contact;
 };
 
@@ -195,8 +196,11 @@ public:
         std::vector<int> lastSlot(count, -1);
         for (std::size_t h = 0; h < history.size(); ++h) {
             auto const& entry = history[h];
-            PairRecord r{entry.key.lo, entry.key.hi, {}, entry.state.bridge, entry.state.contact};
-            for (int d = 0; d < 3; ++d) r.spring[d] = entry.state.tangentialSpring[d];
+            PairRecord r{entry.key.lo, entry.key.hi, {}, {}, entry.state.bridge, entry.state.contact};
+            for (int d = 0; d < 3; ++d) {
+                r.spring[d] = entry.state.tangentialSpring[d];
+                r.rolling[d] = entry.rollingTorque[d];
+            }
             for (GrainId const id : {entry.key.lo, entry.key.hi}) {
                 auto const found = sentTo.find(id);
                 if (found == sentTo.end()) continue;
@@ -235,7 +239,7 @@ public:
                 state.tangentialSpring = Eigen::Vector3d(r.spring[0], r.spring[1], r.spring[2]);
                 state.bridge = r.bridge;
                 state.contact = r.contact;
-                history.push_back({neighbour::PairKey(r.lo, r.hi), state});
+                history.push_back({neighbour::PairKey(r.lo, r.hi), state, Eigen::Vector3d(r.rolling[0], r.rolling[1], r.rolling[2])});
             }
         }
 

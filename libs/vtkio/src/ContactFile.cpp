@@ -95,6 +95,7 @@ void writeContacts(std::filesystem::path const& file, ContactArrays const& c,
     data->AddArray(detail::vectorArray("tangentialForce", c.tangentialForce));
     data->AddArray(detail::vectorArray("tangentialSpring", c.tangentialSpring));
     data->AddArray(bridge);
+    if (c.rolling) data->AddArray(detail::vectorArray("rollingTorque", c.rollingTorque));
 
     detail::writePolyData(file, poly, info, format);
 }
@@ -142,6 +143,13 @@ ContactFrame readContactsFrame(std::filesystem::path const& file) {
     std::copy(tangential.begin(), tangential.end(), c.tangentialForce.data());
     std::vector<double> const spring = detail::toDoubles(springArray);
     std::copy(spring.begin(), spring.end(), c.tangentialSpring.data());
+    // A law with rolling resistance's history: optional (files of the other laws have none).
+    c.rolling = data->GetArray("rollingTorque") != nullptr;
+    if (c.rolling) {
+        std::vector<double> const rolling =
+            detail::toDoubles(detail::requireArray(file, data, "cell", "rollingTorque", "Float64", 3, n));
+        std::copy(rolling.begin(), rolling.end(), c.rollingTorque.data());
+    }
 
     detail::IntegerValues const bridge = detail::toIntegers(bridgeArray);
     for (vtkIdType k = 0; k < n; ++k) {
@@ -161,6 +169,9 @@ ContactFrame readContactsFrame(std::filesystem::path const& file) {
         }
         if (!c.tangentialSpring.col(k).allFinite()) {
             fail(file, "tangentialSpring of " + pair + " is not finite");
+        }
+        if (!c.rollingTorque.col(k).allFinite()) {
+            fail(file, "rollingTorque of " + pair + " is not finite");
         }
     }
 

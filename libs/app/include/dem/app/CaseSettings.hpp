@@ -13,8 +13,8 @@
 
 namespace dem::app {
 
-/// constant/granularProperties: the symbols of the paper's Table 1, and the elastic constants of
-/// a Hertz-Mindlin contact.
+/// constant/granularProperties: the symbols of the paper's Table 1, the elastic constants of a
+/// Hertz-Mindlin contact, and the rolling resistance.
 struct GranularProperties {
     double density = 2600.0;          ///< rho [kg/m^3]
     std::string normalModel = "linear";      ///< linear | hertz (ContactLawSelection.hpp)
@@ -28,6 +28,8 @@ struct GranularProperties {
     double poissonRatio = 0.0;        ///< nu (hertz)
     double restitution = 1.0;         ///< e of a head-on collision (hertz)
     double dampingRatio = 0.0;        ///< zeta, solved from e once, where the file is read (hertz)
+    std::string rollingModel = "none";  ///< none | epsd2 (ContactLawSelection.hpp)
+    double rollingFriction = 0.0;     ///< mu_r (epsd2)
     bool hertz() const { return normalModel == "hertz"; }
     /// The normal stiffness [N/m] and damping [N s/m] of two grains of radius R: kn and gammaN,
     /// or a Hertz contact's at an overlap of 1 % of R (for what needs one number: packGenerator's

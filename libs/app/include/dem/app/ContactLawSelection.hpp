@@ -7,11 +7,14 @@
 /// run-time branching on the model (docs/developer/adding-a-law.md).
 ///   normalModel     linear | hertz          (constant/granularProperties)
 ///   tangentialModel linear | mindlin        (mindlin with hertz only)
+///   rollingModel    none | epsd2            (constant/granularProperties)
 ///   model           none | richefeu | willett  (constant/capillaryProperties; viscosity 0: no viscous part)
 
 #include "dem/app/CaseSettings.hpp"
 #include "dem/contact/Laws.hpp"
 #include "dem/contact/cohesion/WillettCapillary.hpp"
+#include "dem/contact/rolling/ElasticPlasticRolling.hpp"
+#include "dem/contact/rolling/NoRolling.hpp"
 
 #include <string>
 #include <string_view>
@@ -33,6 +36,7 @@ inline constexpr std::tuple normalModels{Registered<contact::LinearSpringDashpot
                                          Registered<contact::HertzSpringDashpot>{"hertz"}};
 inline constexpr std::tuple tangentialModels{Registered<contact::CoulombSpringDashpot>{"linear"},
                                              Registered<contact::MindlinSpringDashpot>{"mindlin"}};
+inline constexpr std::tuple rollingModels{Registered<contact::NoRolling>{"none"}, Registered<contact::ElasticPlasticRolling>{"epsd2"}};
 inline constexpr std::tuple capillaryModels{Registered<contact::NoCohesion>{"none"}, Registered<contact::RichefeuCapillary>{"richefeu"},
                                             Registered<contact::WillettCapillary>{"willett"}};
 
@@ -63,6 +67,11 @@ inline contact::MindlinSpringDashpot makePart(std::type_identity<contact::Mindli
     return contact::MindlinSpringDashpot::of(g.youngModulus, g.poissonRatio, g.dampingRatio, g.friction, g.density);
 }
 
+inline contact::NoRolling makePart(std::type_identity<contact::NoRolling>, GranularProperties const&) { return {}; }
+inline contact::ElasticPlasticRolling makePart(std::type_identity<contact::ElasticPlasticRolling>, GranularProperties const& g) {
+    return {g.rollingFriction};
+}
+
 /// Calls f(part) with the registered part named `name` (one of `models`, which the reader checked).
 template <class Models, class F>
 void withRegistered(Models const& models, std::string_view name, F&& f) {
@@ -78,14 +87,18 @@ inline contact::WillettCapillary makeCohesion(std::type_identity<contact::Willet
     return {c.kappa, c.bridgeVolume, c.ruptureDistance()};
 }
 
-/// Calls f(normal, tangential) with the elastic parts the case's settings name.
+/// Calls f(normal, tangential, rolling) with the grains' parts the case's settings name.
 template <class F>
 void withElasticParts(GranularProperties const& g, F&& f) {
     withRegistered(normalModels, g.normalModel, [&](auto normalType) {
         using Normal = typename decltype(normalType)::type;
         withRegistered(tangentialModels, g.tangentialModel, [&](auto tangentialType) {
             using Tangential = typename decltype(tangentialType)::type;
-            if constexpr (compatibleParts<Normal, Tangential>()) f(makePart(normalType, g), makePart(tangentialType, g));
+            if constexpr (compatibleParts<Normal, Tangential>()) {
+                withRegistered(rollingModels, g.rollingModel, [&](auto rollingType) {
+                    f(makePart(normalType, g), makePart(tangentialType, g), makePart(rollingType, g));
+                });
+            }
         });
     });
 }
@@ -94,25 +107,29 @@ void withElasticParts(GranularProperties const& g, F&& f) {
 /// compaction, which runs dry whatever the liquid).
 template <class F>
 void withDryContactLaw(GranularProperties const& g, F&& f) {
-    withElasticParts(g, [&]<class Normal, class Tangential>(Normal const& normal, Tangential const& tangential) {
-        f(contact::ContactLaw<Normal, Tangential>{normal, tangential, {}, {}});
+    withElasticParts(g, [&]<class Normal, class Tangential, class Rolling>(Normal const& normal, Tangential const& tangential,
+                                                                        Rolling const& rolling) {
+        f(contact::ContactLaw<Normal, Tangential, contact::NoCohesion, contact::NoViscous, Rolling>{normal, tangential, {}, {}, rolling});
     });
 }
 
-/// Calls f(law) with the contact law the case's settings name: its elastic parts, and its
+/// Calls f(law) with the contact law the case's settings name: its grains' parts, and its
 /// liquid bridge with (viscosity > 0) or without its viscous force.
 template <class F>
 void withContactLaw(GranularProperties const& g, CapillaryProperties const& c, F&& f) {
-    withElasticParts(g, [&]<class Normal, class Tangential>(Normal const& normal, Tangential const& tangential) {
+    withElasticParts(g, [&]<class Normal, class Tangential, class Rolling>(Normal const& normal, Tangential const& tangential,
+                                                                        Rolling const& rolling) {
         withRegistered(capillaryModels, c.model, [&](auto cohesionType) {
             using Cohesion = typename decltype(cohesionType)::type;
             if constexpr (std::is_same_v<Cohesion, contact::NoCohesion>) {
-                f(contact::ContactLaw<Normal, Tangential>{normal, tangential, {}, {}});
+                f(contact::ContactLaw<Normal, Tangential, contact::NoCohesion, contact::NoViscous, Rolling>{normal, tangential, {}, {},
+                                                                                                          rolling});
             } else if (c.viscosity == 0.0) {
-                f(contact::ContactLaw<Normal, Tangential, Cohesion>{normal, tangential, makeCohesion(cohesionType, c), {}});
+                f(contact::ContactLaw<Normal, Tangential, Cohesion, contact::NoViscous, Rolling>{
+                    normal, tangential, makeCohesion(cohesionType, c), {}, rolling});
             } else {
-                f(contact::ContactLaw<Normal, Tangential, Cohesion, contact::BridgeViscous>{
-                    normal, tangential, makeCohesion(cohesionType, c), {c.viscosity, c.roughness}});
+                f(contact::ContactLaw<Normal, Tangential, Cohesion, contact::BridgeViscous, Rolling>{
+                    normal, tangential, makeCohesion(cohesionType, c), {c.viscosity, c.roughness}, rolling});
             }
         });
     });

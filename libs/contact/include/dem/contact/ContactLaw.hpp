@@ -1,14 +1,16 @@
 #pragma once
 /// \file ContactLaw.hpp
 /// The contact law composed at compile time from independent parts (docs/developer/architecture.md):
-/// a normal part, a tangential part, and optionally a liquid bridge's cohesion and viscous force.
-/// A dry law (Cohesion = NoCohesion) has no bridge and no reach: its kernel contains no capillary
-/// code at all (`if constexpr`).
+/// a normal part, a tangential part, optionally a liquid bridge's cohesion and viscous force, and
+/// optionally a rolling resistance. A dry law (Cohesion = NoCohesion) has no bridge and no reach:
+/// its kernel contains no capillary code at all (`if constexpr`); a law without rolling
+/// resistance (Rolling = NoRolling) neither computes nor keeps a rolling torque.
 
 #include "dem/contact/PairForce.hpp"
 #include "dem/contact/PairGeometry.hpp"
 #include "dem/contact/PairState.hpp"
 #include "dem/contact/cohesion/NoCohesion.hpp"
+#include "dem/contact/rolling/NoRolling.hpp"
 #include "dem/contact/viscous/NoViscous.hpp"
 
 #include "dem/simd/Lanes.hpp"
@@ -25,15 +27,19 @@ constexpr int columnsOf() {
     else return 0;
 }
 
-template <class Normal, class Tangential, class Cohesion = NoCohesion, class Viscous = NoViscous>
+template <class Normal, class Tangential, class Cohesion = NoCohesion, class Viscous = NoViscous, class Rolling = NoRolling>
 struct ContactLaw {
     Normal normal;
     Tangential tangential;
     Cohesion cohesion;
     Viscous viscous;
+    [[no_unique_address]] Rolling rolling{};
 
     static constexpr bool hasCohesion = !std::is_same_v<Cohesion, NoCohesion>;
     static constexpr bool hasViscous = !std::is_same_v<Viscous, NoViscous>;
+    /// Whether the law resists rolling: its pairs then keep a rolling torque besides their
+    /// PairState (the list's rollingTorques(), contacts.vtp's rollingTorque).
+    static constexpr bool hasRolling = !std::is_same_v<Rolling, NoRolling>;
     static_assert(hasCohesion || !hasViscous, "the viscous force lives in a liquid bridge: it needs a cohesion part");
 
     /// Whether some pairs apart interact (a wet law's bridged pairs): the pair loop then puts
@@ -101,6 +107,13 @@ struct ContactLaw {
         return c;
     }
 
+    /// The tangential part's stiffness k_t at overlap h (one pair or lanes), for the rolling part.
+    template <class T>
+    T tangentialStiffness([[maybe_unused]] T overlap, [[maybe_unused]] std::array<T, tangentialColumns> const& tc) const {
+        if constexpr (tangentialColumns > 0) return Tangential::stiffnessOf(overlap, tc);
+        else return T{} + tangential.stiffness;
+    }
+
     /// The contact forces of one pair (T = double) or of lanes of pairs (T = lanes::Real), the
     /// same arithmetic: the normal part's f_contact at overlap h (> 0 where `touching`) and the
     /// tangential part's capped force f on the trial spring s (updated; its turn comes first),
@@ -163,6 +176,18 @@ struct ContactLaw {
             lanes::store(b.fx + m, fx);
             lanes::store(b.fy + m, fy);
             lanes::store(b.fz + m, fz);
+            if constexpr (hasRolling) {
+                auto& r = b.rolling;  // the torque on i, in and out; zero where the grains do not touch
+                Real mx = lanes::load(r.mx + m), my = lanes::load(r.my + m), mz = lanes::load(r.mz + m);
+                Real const overlap = lanes::max(-gap, zero);
+                rolling.apply(lanes::load(b.nx + m), lanes::load(b.ny + m), lanes::load(b.nz + m), lanes::load(r.wx + m),
+                              lanes::load(r.wy + m), lanes::load(r.wz + m), lanes::load(b.radiusI + m), lanes::load(b.radiusJ + m),
+                              tangentialStiffness(overlap, columns<normalColumns, tangentialColumns>(b, m)), contactForce, dt, mx,
+                              my, mz);
+                lanes::store(r.mx + m, lanes::select(touching, mx, zero));
+                lanes::store(r.my + m, lanes::select(touching, my, zero));
+                lanes::store(r.mz + m, lanes::select(touching, mz, zero));
+            }
             Real normalForce = contactForce;
             if constexpr (hasCohesion) {
                 // Forms (again) on contact, breaks beyond d_rupt; the forces act while it holds.
@@ -207,14 +232,36 @@ struct ContactLaw {
     }
 
     /// The force on i for one pair, updating the pair's state (spring, bridge) for time step dt.
-    PairForce operator()(PairGeometry const& g, PairKinematics const& k, PairState& s, double dt) const {
+    PairForce operator()(PairGeometry const& g, PairKinematics const& k, PairState& s, double dt) const
+        requires(!hasRolling)
+    {
         return (*this)(g, k, s, dt, pairConstants(g.radiusI, g.radiusJ));
     }
-    /// The same with the pair's constants given (pairConstants(R_i, R_j)): the same bits.
+    /// The same with the pair's constants given (pairConstants(R_i, R_j)): the same bits. A law
+    /// with rolling resistance also updates the pair's rolling torque `rollingTorque` (the torque
+    /// on i, PairForce::rollingTorque; its history, zero where the grains do not touch).
     PairForce operator()(PairGeometry const& g, PairKinematics const& k, PairState& s, double dt,
-                         [[maybe_unused]] PairConstants const& constants) const {
+                         [[maybe_unused]] PairConstants const& constants) const
+        requires(!hasRolling)
+    {
+        Eigen::Vector3d none = Eigen::Vector3d::Zero();
+        return force(g, k, s, none, dt, constants);
+    }
+    PairForce operator()(PairGeometry const& g, PairKinematics const& k, PairState& s, Eigen::Vector3d& rollingTorque,
+                         double dt) const {
+        return force(g, k, s, rollingTorque, dt, pairConstants(g.radiusI, g.radiusJ));
+    }
+    PairForce operator()(PairGeometry const& g, PairKinematics const& k, PairState& s, Eigen::Vector3d& rollingTorque,
+                         double dt, PairConstants const& constants) const {
+        return force(g, k, s, rollingTorque, dt, constants);
+    }
+
+private:
+    PairForce force(PairGeometry const& g, PairKinematics const& k, PairState& s, [[maybe_unused]] Eigen::Vector3d& rollingTorque,
+                    double dt, [[maybe_unused]] PairConstants const& constants) const {
         PairForce f;
         if (g.gap < 0.0) {
+            [[maybe_unused]] bool const wasTouching = s.contact != 0;
             s.contact = 1;
             Eigen::Vector3d const& n = g.normal;
             Eigen::Vector3d const& v = k.tangentialVelocity;
@@ -226,9 +273,22 @@ struct ContactLaw {
             s.tangentialSpring = Eigen::Vector3d(sx, sy, sz);
             f.tangential = Eigen::Vector3d(fx, fy, fz);
             f.normal = f.contactForce;
-        } else if (s.contact != 0) {
-            s.tangentialSpring.setZero();  // docs/physics.md 3: when h = 0, delta_t = 0 and f_t = 0
-            s.contact = 0;
+            if constexpr (hasRolling) {
+                if (!wasTouching) rollingTorque.setZero();  // a new contact starts without rolling history
+                Eigen::Vector3d const& w = k.relativeSpin;
+                double mx = rollingTorque.x(), my = rollingTorque.y(), mz = rollingTorque.z();
+                rolling.apply(n.x(), n.y(), n.z(), w.x(), w.y(), w.z(), g.radiusI, g.radiusJ,
+                              tangentialStiffness(-g.gap, columns<normalColumns, tangentialColumns>(constants)), f.contactForce, dt,
+                              mx, my, mz);
+                rollingTorque = Eigen::Vector3d(mx, my, mz);
+                f.rollingTorque = rollingTorque;
+            }
+        } else {
+            if (s.contact != 0) {
+                s.tangentialSpring.setZero();  // docs/physics.md 3: when h = 0, delta_t = 0 and f_t = 0
+                s.contact = 0;
+            }
+            if constexpr (hasRolling) rollingTorque.setZero();
         }
         if constexpr (hasCohesion) {
             if (g.gap <= 0.0) s.bridge = 1;                           // forms (again) on contact

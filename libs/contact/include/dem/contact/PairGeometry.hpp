@@ -27,6 +27,7 @@ struct PairGeometry {
 struct PairKinematics {
     double separationRate;                ///< dg/dt = (v_i - v_j) . n  [m/s], > 0 separating
     Eigen::Vector3d tangentialVelocity;   ///< v_t = v_rel - (v_rel . n) n  [m/s]
+    Eigen::Vector3d relativeSpin = Eigen::Vector3d::Zero();  ///< w_i - w_j [rad/s] (rolling resistance)
 };
 
 /// v_rel = (v_i - v_j) - (a_i w_i + a_j w_j) x n; returns its normal rate and tangential part.
@@ -36,7 +37,7 @@ inline PairKinematics pairKinematics(PairGeometry const& g, Eigen::Vector3d cons
     double const separationRate = dv.dot(g.normal);
     Eigen::Vector3d const spin = (g.armI() * wi + g.armJ() * wj).cross(g.normal);
     Eigen::Vector3d const relative = dv - spin;
-    return {separationRate, relative - relative.dot(g.normal) * g.normal};
+    return {separationRate, relative - relative.dot(g.normal) * g.normal, wi - wj};
 }
 
 }  // namespace dem::contact

@@ -21,19 +21,25 @@ namespace dem::contact {
 ///   held pair reaches beyond touching, the Verlet list's margin);
 /// - `actsApart`: whether held pairs apart interact (they get a batch of their own);
 /// - `release(state)`: what a pair that stopped interacting keeps;
-/// - the force of one pair, `law(geometry, kinematics, state, dt, constants)`, which the batched
-///   evaluation (`evaluate`, `evaluateApart`) gives lanes at a time with the same arithmetic.
+/// - `hasRolling`: whether its pairs keep a rolling torque besides their PairState (which the
+///   list then carries alongside the states: VerletList::rollingTorques);
+/// - the force of one pair, `law(geometry, kinematics, state, dt, constants)`, or with rolling
+///   resistance `law(geometry, kinematics, state, rollingTorque, dt, constants)`, which the
+///   batched evaluation (`evaluate`, `evaluateApart`) gives lanes at a time with the same
+///   arithmetic.
 template <class L>
 concept PairLaw = std::is_trivially_copyable_v<L> &&
                   requires(L const& law, PairState const& held, PairState& state, PairGeometry const& g, PairKinematics const& k,
-                           double dt, typename L::PairConstants const& c) {
+                           double dt, typename L::PairConstants const& c, Eigen::Vector3d& rolling) {
                       { L::constantColumns } -> std::convertible_to<int>;
                       { L::actsApart } -> std::convertible_to<bool>;
+                      { L::hasRolling } -> std::convertible_to<bool>;
+                      requires L::hasRolling || requires { { law(g, k, state, dt, c) } -> std::same_as<PairForce>; };
+                      requires !L::hasRolling || requires { { law(g, k, state, rolling, dt, c) } -> std::same_as<PairForce>; };
                       requires std::same_as<typename L::PairConstants, std::array<double, L::constantColumns>>;
                       { law.pairConstants(1.0, 1.0) } -> std::same_as<typename L::PairConstants>;
                       { law.interactionRange(held, 1.0) } -> std::same_as<double>;
                       { law.reach() } -> std::same_as<double>;
-                      { law(g, k, state, dt, c) } -> std::same_as<PairForce>;
                       L::release(state);
                   };
 

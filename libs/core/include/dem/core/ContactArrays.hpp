@@ -20,6 +20,10 @@ struct ContactArrays {
     Eigen::Matrix3Xd tangentialForce;         ///< [N]
     Eigen::Matrix3Xd tangentialSpring;        ///< Coulomb spring stretch [m]
     std::vector<std::uint8_t> bridge;         ///< 1 where a liquid bridge joins the pair
+    /// The rolling torque on the first grain (a law with rolling resistance, `rolling` true:
+    /// contacts.vtp's optional rollingTorque); zero elsewhere [N m].
+    Eigen::Matrix3Xd rollingTorque;
+    bool rolling = false;
 
     Index size() const { return static_cast<Index>(ids.size()); }
     bool empty() const { return ids.empty(); }

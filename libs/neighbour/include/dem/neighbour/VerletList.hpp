@@ -9,7 +9,9 @@
 /// since the last build exceeds half the skin. Each listed pair carries its contact::PairState; on a
 /// rebuild the state of every active pair is carried over by the pair's grain ids, so history
 /// survives rebuilds and reordering. A listed pair's tangential spring is seen from its row grain
-/// i; where the pair comes back the other way round (j before i) its spring changes sign.
+/// i; where the pair comes back the other way round (j before i) its spring changes sign. For a
+/// law with rolling resistance the list keeps each pair's rolling torque alongside its state
+/// (keepRollingTorques), carried over and turned round the same way.
 
 #include "dem/contact/PairState.hpp"
 #include "dem/core/Box.hpp"
@@ -40,11 +42,12 @@ struct PairKeyHash {
     }
 };
 
-/// A pair's history by the pair's grain ids, its spring seen from the lower id: what a parallel
-/// run hands from one subdomain to another with the grains (solver::Domain).
+/// A pair's history by the pair's grain ids, its spring and rolling torque seen from the lower
+/// id: what a parallel run hands from one subdomain to another with the grains (solver::Domain).
 struct PairHistory {
     PairKey key;
     contact::PairState state;
+    Eigen::Vector3d rollingTorque = Eigen::Vector3d::Zero();  ///< a law with rolling resistance's, else zero [N m]
 };
 
 /// What one force evaluation saw, for the progress line and the failure checks.
@@ -92,6 +95,12 @@ struct RowBlock {
 
 class VerletList {
 public:
+    /// A pair's state and rolling torque (the carry-over map's entries, seen from the lower id).
+    struct Carried {
+        contact::PairState state;
+        Eigen::Vector3d rollingTorque = Eigen::Vector3d::Zero();
+    };
+
     /// reach: the law's range beyond contact [m]; skin: the list's margin [m] (> 0).
     VerletList(double reach, double skin);
 
@@ -123,6 +132,18 @@ public:
     /// The positions at the last build (empty before the first).
     Eigen::Matrix3Xd const& referencePositions() const { return referencePosition_; }
 
+    /// Keep a rolling torque per listed pair beside its state (a law with rolling resistance:
+    /// ContactLaw::hasRolling), carried over with it; none is kept otherwise.
+    void keepRollingTorques(bool keep) {
+        keepRolling_ = keep;
+        rolling_.assign(keep ? states_.size() : 0, Eigen::Vector3d::Zero());
+    }
+    bool keepsRollingTorques() const { return keepRolling_; }
+    /// The rolling torque on the row grain of each listed pair, alongside states() (empty unless
+    /// kept); meaningful where the pair's state says it is in contact, zero elsewhere [N m].
+    std::vector<Eigen::Vector3d>& rollingTorques() { return rolling_; }
+    std::vector<Eigen::Vector3d> const& rollingTorques() const { return rolling_; }
+
     /// Restart: the pair states (springs, bridges) of contacts.vtp, used by the next build. Each
     /// spring is seen from the pair's first grain ids[0], as activePairs writes it.
     /// Without `bridges` (a dry law) the bridges are dropped: those of a wet history (a sample
@@ -142,9 +163,12 @@ public:
             auto const& s = states_[k];
             if (!s.active() || !keep(i, j)) return;
             GrainId const idI = p.id[static_cast<std::size_t>(i)], idJ = p.id[static_cast<std::size_t>(j)];
-            contact::PairState t = s;
-            if (idI > idJ) t.tangentialSpring = -t.tangentialSpring;
-            out.push_back({PairKey(idI, idJ), t});
+            PairHistory h{PairKey(idI, idJ), s, keepRolling_ ? rolling_[k] : Eigen::Vector3d::Zero()};
+            if (idI > idJ) {
+                h.state.tangentialSpring = -h.state.tangentialSpring;
+                h.rollingTorque = -h.rollingTorque;
+            }
+            out.push_back(h);
         });
         return out;
     }
@@ -191,7 +215,9 @@ private:
     std::vector<contact::PairState> states_;
     Eigen::Matrix3Xd referencePosition_;
     std::vector<GrainId> builtIds_;  // ids at the last build, for carrying state over
-    std::unordered_map<PairKey, contact::PairState, PairKeyHash> seeded_;
+    std::vector<Eigen::Vector3d> rolling_;
+    bool keepRolling_ = false;
+    std::unordered_map<PairKey, Carried, PairKeyHash> seeded_;
     long long builds_ = 0;
     int requestedThreads_ = 0;
     std::vector<RowBlock> blocks_;

@@ -158,6 +158,8 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     [[maybe_unused]] auto const* const offsets = list.offsets().data();
     [[maybe_unused]] auto const* const partners = list.neighbours().data();
     auto* const states = list.states().data();
+    // A law with rolling resistance: each pair's rolling torque, beside its state.
+    [[maybe_unused]] Eigen::Vector3d* const rollingTorques = Law::hasRolling ? list.rollingTorques().data() : nullptr;
     double const* const x = p.position.data();
     double const* const radius = p.radius.data();
     double const* const v = velocity.data();
@@ -168,7 +170,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
     using lanes::Real;
     using lanes::store;
 
-    PairBatch<Law::constantColumns> b;
+    PairBatch<Law::constantColumns, Law::hasRolling> b;
     // Where the force on j of a pair goes: p.force, or the spill of rows of a later thread.
     // These lambdas hold copies of the pointers (captured by value), and the batches' evaluations
     // copy them again into locals: a store of a one-byte flag may change anything in memory as far
@@ -244,6 +246,11 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             store(b.vx + m, rx - rn * nx);
             store(b.vy + m, ry - rn * ny);
             store(b.vz + m, rz - rn * nz);
+            if constexpr (Law::hasRolling) {
+                store(b.rolling.wx + m, wix - wjx);
+                store(b.rolling.wy + m, wiy - wjy);
+                store(b.rolling.wz + m, wiz - wjz);
+            }
         };
         // The partner of the pair 8 on is fetched into the cache while a pair is gathered (its
         // velocities, then its force and torque for the sums): the partners are all over a block
@@ -283,6 +290,16 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
                          load(b.wix + m), load(b.wiy + m), load(b.wiz + m), load(b.wjx + m), load(b.wjy + m), load(b.wjz + m));
             }
         }
+        if constexpr (Law::hasRolling) {
+            // The rolling torque of a pair that touched at the last evaluation; a new contact has none.
+            for (int m = 0; m < n; ++m) {
+                auto const k = b.slot[m];
+                Eigen::Vector3d const held = pairStates[k].contact != 0 ? rollingTorques[k] : Eigen::Vector3d::Zero();
+                b.rolling.mx[m] = held.x();
+                b.rolling.my[m] = held.y();
+                b.rolling.mz[m] = held.z();
+            }
+        }
         law.evaluate(b, dt);
         // The sums, in list order (the statistics in a local as well, kept in registers).
         PairLoopStatistics overlaps = stats;
@@ -303,6 +320,17 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             tj[0] -= aj * cx;
             tj[1] -= aj * cy;
             tj[2] -= aj * cz;
+            if constexpr (Law::hasRolling) {
+                // The rolling torque M on i and -M on j.
+                double const mx = b.rolling.mx[m], my = b.rolling.my[m], mz = b.rolling.mz[m];
+                torques[3 * i] += mx;
+                torques[3 * i + 1] += my;
+                torques[3 * i + 2] += mz;
+                tj[0] -= mx;
+                tj[1] -= my;
+                tj[2] -= mz;
+                rollingTorques[k] = Eigen::Vector3d(mx, my, mz);
+            }
             auto& state = pairStates[k];
             state.tangentialSpring = Eigen::Vector3d(b.sx[m], b.sy[m], b.sz[m]);
             state.contact = b.contact[m];
@@ -357,6 +385,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
                 state.tangentialSpring.setZero();
                 state.contact = 0;
                 state.bridge = c.bridged[m] != 0.0 ? 1 : 0;
+                if constexpr (Law::hasRolling) rollingTorques[k].setZero();
                 if (forces != nullptr) forces->normalForce[static_cast<std::size_t>(k)] = fn;
             }
             c.size = 0;

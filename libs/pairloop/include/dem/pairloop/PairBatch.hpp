@@ -54,7 +54,20 @@ struct PairCandidates {
     }
 };
 
-template <int Columns>
+/// What a law with rolling resistance needs of a batch's pairs besides the rest: the rolling
+/// torque on grain i, read by the loop (zero for a new contact) and updated by the law, and the
+/// relative spin w_i - w_j, set by the loop.
+template <bool Rolling>
+struct RollingColumns {
+    static constexpr int length = PairCandidates::length;
+    alignas(64) double mx[length], my[length], mz[length];  ///< [N m]
+    alignas(64) double wx[length], wy[length], wz[length];  ///< [rad/s]
+};
+/// None for the other laws: no room, no work.
+template <>
+struct RollingColumns<false> {};
+
+template <int Columns, bool Rolling = false>
 struct PairBatch : PairCandidates {
     static constexpr bool holdsContacts = true;
     // Gathered by the pair loop: v_i - v_j, w_i, w_j.
@@ -79,12 +92,17 @@ struct PairBatch : PairCandidates {
     // Set by the law.
     alignas(64) double normalForce[length];  ///< F_n [N]
     alignas(64) double fx[length], fy[length], fz[length];  ///< f_t [N]
+    // Last, so that the arrays before keep their places whatever the law.
+    [[no_unique_address]] RollingColumns<Rolling> rolling;
 
     /// Entries size .. the next whole number of lanes: pairs well apart, at rest and without
     /// history, so that the lanes past the end compute finite numbers that nothing reads.
     void pad() {
         padCandidates();
         for (double* a : {dvx, dvy, dvz, wix, wiy, wiz, wjx, wjy, wjz, sx, sy, sz, bridged}) fill(a, size, 0.0);
+        if constexpr (Rolling) {
+            for (double* a : {rolling.mx, rolling.my, rolling.mz, rolling.wx, rolling.wy, rolling.wz}) fill(a, size, 0.0);
+        }
         for (auto& column : constant) fill(column, size, 0.0);
         fill(radiusI, size, 0.25);
         fill(radiusJ, size, 0.25);

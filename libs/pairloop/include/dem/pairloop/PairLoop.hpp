@@ -154,6 +154,7 @@ inline ContactArrays activePairs(VerletList const& list, ParticleArrays const& p
     Index count = 0;
     for (auto const& s : states) count += s.active() ? 1 : 0;
     out.resize(count);
+    out.rolling = list.keepsRollingTorques();
     Index c = 0;
     for (Index i = 0; i + 1 < static_cast<Index>(offsets.size()); ++i) {
         for (auto k = offsets[static_cast<std::size_t>(i)]; k < offsets[static_cast<std::size_t>(i) + 1]; ++k) {
@@ -163,6 +164,7 @@ inline ContactArrays activePairs(VerletList const& list, ParticleArrays const& p
             out.ids[static_cast<std::size_t>(c)] = {p.id[static_cast<std::size_t>(i)], p.id[static_cast<std::size_t>(j)]};
             out.tangentialSpring.col(c) = s.tangentialSpring;
             out.bridge[static_cast<std::size_t>(c)] = s.bridge;
+            if (out.rolling) out.rollingTorque.col(c) = list.rollingTorques()[static_cast<std::size_t>(k)];
             if (record != nullptr) {
                 out.normalForce[c] = record->normalForce[static_cast<std::size_t>(k)];
                 out.tangentialForce.col(c) = record->tangentialForce[static_cast<std::size_t>(k)];

@@ -119,6 +119,7 @@ private:
         if (!(control.deltaT > 0.0)) throw std::invalid_argument("TimeLoop: deltaT must be > 0");
         if (!(control.skin > 0.0)) throw std::invalid_argument("TimeLoop: skin must be > 0");
         computeScales();
+        list_.keepRollingTorques(Law::hasRolling);
         if (domain_ != nullptr) {
             // The ghosts and the history of the pairs they form, as the files left them (no grain
             // changes owner before the first step's rebuild, where an uninterrupted run has its own).
@@ -134,12 +135,14 @@ private:
             // A fresh start: F_0 from the initial state, the dashpots seeing the initial velocities;
             // the pair history is left as it was (this evaluation is not a step).
             auto const history = list_.states();
+            auto const rolling = list_.rollingTorques();
             p.clearForces();
             refreshPairConstants();
             stats_ = pairloop::computePairForces(law_, list_, p, scene_.box, p.velocity, p.angularVelocity, control_.deltaT,
                                                   nullptr, pairConstantsData());
             if constexpr (Walls::active) walls_.apply(p, p.velocity, control_.deltaT);
             list_.states() = history;
+            list_.rollingTorques() = rolling;
         }
         // The stored forces are the contact forces; gravity is added here exactly as in a step,
         // so a restart reconstructs F_n bit for bit.

@@ -4,8 +4,8 @@
 /// "Time folders").
 ///
 /// Cell arrays (the contract): `ids` Int64 x2, `normalForce` Float64, `tangentialForce`
-/// Float64 x3, `tangentialSpring` Float64 x3, `bridge` UInt8; field data `time` Float64 and
-/// `step` Int64. Each line has its own two points: the centre of the first grain i and the
+/// Float64 x3, `tangentialSpring` Float64 x3, `bridge` UInt8, and for a law with rolling
+/// resistance `rollingTorque` Float64 x3; field data `time` Float64 and `step` Int64. Each line has its own two points: the centre of the first grain i and the
 /// nearest image of the second grain j seen from i, r_i - box.minimumImage(r_i - r_j), so a pair
 /// across a periodic boundary is drawn as a short line over the seam, not across the box.
 

@@ -70,21 +70,28 @@ struct CoulombSpringDashpot {
     template <class T, class K>
     static void capWith(K stiffness, K damping, K compliance, double friction, T vx, T vy, T vz, T contactForce, T& sx, T& sy,
                         T& sz, T& fx, T& fy, T& fz) {
-        T const one = T{} + 1.0;
-        T const tx = -stiffness * sx - damping * vx;
-        T const ty = -stiffness * sy - damping * vy;
-        T const tz = -stiffness * sz - damping * vz;
-        T const limit = friction * contactForce;
-        T const magnitude2 = tx * tx + ty * ty + tz * tz;
-        auto const slides = magnitude2 > limit * limit;
-        T const scale = limit * lanes::rsqrt(lanes::select(slides, magnitude2, one));
-        fx = lanes::select(slides, tx * scale, tx);
-        fy = lanes::select(slides, ty * scale, ty);
-        fz = lanes::select(slides, tz * scale, tz);
+        fx = -stiffness * sx - damping * vx;
+        fy = -stiffness * sy - damping * vy;
+        fz = -stiffness * sz - damping * vz;
+        auto const slides = capLength(friction * contactForce, fx, fy, fz);
         // On the cap the spring is reset so that -k_t delta_t - gamma_t v_t = f_t.
         sx = lanes::select(slides, -(fx + damping * vx) * compliance, sx);
         sy = lanes::select(slides, -(fy + damping * vy) * compliance, sy);
         sz = lanes::select(slides, -(fz + damping * vz) * compliance, sz);
+    }
+
+    /// The vector (x, y, z) scaled onto the length `limit` where it is longer (in each lane);
+    /// returns where it was (the Coulomb cap's, and the rolling torque's, ElasticPlasticRolling).
+    template <class T>
+    static auto capLength(T limit, T& x, T& y, T& z) {
+        T const one = T{} + 1.0;
+        T const magnitude2 = x * x + y * y + z * z;
+        auto const over = magnitude2 > limit * limit;
+        T const scale = limit * lanes::rsqrt(lanes::select(over, magnitude2, one));
+        x = lanes::select(over, x * scale, x);
+        y = lanes::select(over, y * scale, y);
+        z = lanes::select(over, z * scale, z);
+        return over;
     }
 
     Eigen::Vector3d operator()(Eigen::Vector3d const& normal, Eigen::Vector3d const& tangentialVelocity,

@@ -50,6 +50,13 @@ struct MindlinSpringDashpot {
         return constants(radiusI, radiusJ)[2] * std::sqrt(std::sqrt(overlap));
     }
 
+    /// k_t = 8 G* sqrt(R* h) of one pair or of lanes of pairs at overlap h, from the pair's
+    /// constants c (the rolling part's stiffness k_t R*^2).
+    template <class T>
+    static T stiffnessOf(T overlap, std::array<T, constantColumns> const& c) {
+        return c[0] * lanes::sqrt(lanes::max(overlap, T{} + 0.0));
+    }
+
     /// The spring's update of one step: turned into the current tangent plane, then grown by
     /// sqrt(h) v dt.
     template <class T>
