@@ -6,7 +6,7 @@
 // per grain, and the phase split of the median run. Not a test: it is built by CMake and run by
 // hand or by etc/benchmark/compareLammps.
 //
-//   sceneBenchmark [--law dry|wet|both|hertz] [--steps N] [--develop N] [--repeat N] [--threads N]
+//   sceneBenchmark [--law dry|wet|both|hertz|rolling] [--steps N] [--develop N] [--repeat N] [--threads N]
 //                  [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged]
 //                  [--case DIR | --dry-case DIR --wet-case DIR]
 // (--case DIR: start from the latest time folder of a wetFlowSolver case instead of the built
@@ -20,6 +20,7 @@
 #include "ChuteScene.hpp"
 
 #include "dem/contact/Laws.hpp"
+#include "dem/contact/rolling/ElasticPlasticRolling.hpp"
 #include "dem/core/SampleMeans.hpp"
 #include "dem/pairloop/PairLoop.hpp"
 #include "dem/solver/TimeLoop.hpp"
@@ -120,12 +121,20 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
 }
 
-/// The paper's laws, or Hertz-Mindlin grains whose normal stiffness at an overlap of 1e-3 of a
-/// mean radius is about the paper's k_n (E 7e10 Pa, nu 0.25: glass-like), e 0.5, the paper's mu.
+/// The paper's dry law with rolling resistance (`rollingModel epsd2; rollingFriction 0.1;`).
+using RollingContact = contact::ContactLaw<contact::LinearSpringDashpot, contact::CoulombSpringDashpot, contact::NoCohesion,
+                                           contact::NoViscous, contact::ElasticPlasticRolling>;
+
+/// The paper's laws, Hertz-Mindlin grains whose normal stiffness at an overlap of 1e-3 of a
+/// mean radius is about the paper's k_n (E 7e10 Pa, nu 0.25: glass-like), e 0.5, the paper's mu,
+/// or the paper's dry law with a rolling friction of 0.1.
 template <class Law>
 Law benchmarkLaw() {
     if constexpr (std::is_same_v<Law, contact::HertzMindlinContact>) {
         return contact::hertzMindlinLaw(7e10, 0.25, 0.5, 0.4, 2600.0);
+    } else if constexpr (std::is_same_v<Law, RollingContact>) {
+        auto const dry = bench::paperLaw<contact::DryContact>();
+        return {dry.normal, dry.tangential, {}, {}, {0.1}};
     } else {
         return bench::paperLaw<Law>();
     }
@@ -227,7 +236,7 @@ int main(int argc, char** argv) {
         else if (arg == "--lagged") o.lagged = true;
         else if (arg == "--skin") o.skinFactor = std::stod(next());
         else {
-            std::cerr << "usage: sceneBenchmark [--law dry|wet|both|hertz] [--steps N] [--develop N] [--repeat N] [--threads N]"
+            std::cerr << "usage: sceneBenchmark [--law dry|wet|both|hertz|rolling] [--steps N] [--develop N] [--repeat N] [--threads N]"
                          " [--mobile N] [--write-lammps FILE] [--no-sort] [--lagged] [--skin F (x d_min, default 0.1)]"
                          " [--case DIR | --dry-case DIR --wet-case DIR]\n";
             return 2;
@@ -241,5 +250,6 @@ int main(int argc, char** argv) {
     if (o.law == "dry" || o.law == "both") benchmark<contact::DryContact>("dry", o, o.dryCase);
     if (o.law == "wet" || o.law == "both") benchmark<contact::WetContact>("wet", o, o.wetCase);
     if (o.law == "hertz") benchmark<contact::HertzMindlinContact>("hertz", o, o.dryCase);
+    if (o.law == "rolling") benchmark<RollingContact>("rolling", o, o.dryCase);
     return 0;
 }

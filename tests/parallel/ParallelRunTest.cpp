@@ -149,6 +149,25 @@ TEST_F(ParallelRun, TwoThreeAndFourRanksAndTwoOfTwoThreadsGiveTheSerialContactNe
     expectSameFrames(serial_.path() / end, c.path() / end, 1e-9);
 }
 
+TEST_F(ParallelRun, RollingResistanceGivesTheSerialStateOnTwoRanks) {
+    // rollingModel epsd2: the rolling torques go with their pairs from rank to rank (PairHistory)
+    // and into each rank's contacts.vtp; the reconstructed end is the serial one to round-off.
+    for (auto const& c : {serial_.path(), parallel_.path()}) {
+        writeText(c / "constant" / "granularProperties",
+                  readText(c / "constant" / "granularProperties") + "rollingModel epsd2;\nrollingFriction 0.1;\n");
+        setSteps(c, 100, 100);
+    }
+    run("wetFlowSolver", serial_.path(), "-quiet");
+    ASSERT_TRUE(runDecomposed(parallel_.path(), 2, 1));
+    std::string const end = latest(serial_.path());
+    auto const contacts = dem::vtkio::readContacts(parallel_.path() / end / "contacts.vtp");
+    ASSERT_TRUE(contacts.rolling);
+    int torques = 0;
+    for (dem::Index k = 0; k < contacts.size(); ++k) torques += contacts.rollingTorque.col(k).norm() > 0.0 ? 1 : 0;
+    EXPECT_GT(torques, 100);
+    expectSameFrames(serial_.path() / end, parallel_.path() / end, 1e-9);
+}
+
 /// The flow without its base and gravity, every grain sent along x at 10 m/s (a Galilean copy
 /// of the same contact dynamics): in 200 steps each grain moves 0.24 mm, a quarter of a
 /// diameter, and the grains within that of a seam cross it with their springs and bridges. (Over

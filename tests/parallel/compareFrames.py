@@ -43,7 +43,7 @@ def pairs(folder):
     d = read(folder + '/contacts.vtp')
     c = d.GetCellData()
     ids = column(c, 'ids')
-    names = [n for n in ['normalForce', 'tangentialForce', 'tangentialSpring', 'bridge'] if c.GetArray(n) is not None]
+    names = [n for n in ['normalForce', 'tangentialForce', 'tangentialSpring', 'bridge', 'rollingTorque'] if c.GetArray(n) is not None]
     fields = {n: column(c, n) for n in names}
     out = {}
     for k, (a, b) in enumerate(ids):
@@ -52,7 +52,7 @@ def pairs(folder):
         entry = {}
         for n in names:
             v = fields[n][k]
-            entry[n] = tuple(sign * x for x in v) if n in ('tangentialForce', 'tangentialSpring') else v
+            entry[n] = tuple(sign * x for x in v) if n in ('tangentialForce', 'tangentialSpring', 'rollingTorque') else v
         key = (min(a, b), max(a, b))
         if key in out:
             raise SystemExit(f'FAIL: {folder}: pair {key} twice')
