@@ -12,6 +12,10 @@ if(TARGET OpenMP::OpenMP_CXX)
   target_link_libraries(microBenchmarks PRIVATE OpenMP::OpenMP_CXX)
 endif()
 
+# roofline: the host's peak flops and bandwidth, and the laws' flops per contact (docs/performance.md).
+add_executable(roofline Roofline.cpp)
+target_link_libraries(roofline PRIVATE dem::contact)
+
 add_executable(workPrecision WorkPrecision.cpp)
 target_link_libraries(workPrecision PRIVATE dem::solver)
 

@@ -82,7 +82,9 @@ TEST_F(ParameterStudy, MakesOneCasePerVariantAndAngleWithItsEdits) {
     }
     EXPECT_GT(base, 0);
     for (Eigen::Index i = 0; i < original.size(); ++i) {
-        if (original.fixed[i] != 0) EXPECT_GT(original.radius[i], 0.6e-3);  // baseGlue's default: the largest grain
+        if (original.fixed[i] != 0) {
+            EXPECT_GT(original.radius[i], 0.6e-3);  // baseGlue's default: the largest grain
+        }
     }
     // Every run's fine-base case starts from the re-glued sample.
     EXPECT_EQ(dem::vtkio::readParticles(study() / "fineBase" / "alpha25" / "0" / "particles.vtp").particles.size(), glued.size());

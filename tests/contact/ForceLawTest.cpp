@@ -194,6 +194,19 @@ TEST(TangentialForce, CoulombCapAndReset) {
 // ---------------------------------------------------------------------------------------------
 // Capillary part (eq. 3) and viscous part (eq. 6).
 
+TEST(TangentialForce, AnOverflowingTrialForceIsNotANumberOnLanesAndOnOnePair) {
+    // kt 1e300: |f_t*|^2 overflows. The cap must give NaN (a numerical failure the run stops on)
+    // in every build, not 1/sqrt(inf) = 0, a silent zero force (robustness:Hostile ktHuge).
+    dem::contact::CoulombSpringDashpot const part{1e300, 0.0, 0.4};
+    double sx = 1e-10, sy = 0.0, sz = 0.0, fx = 0.0, fy = 0.0, fz = 0.0;
+    part.cap(0.0, 0.0, 0.0, 1.0, part.compliance(), sx, sy, sz, fx, fy, fz);
+    EXPECT_TRUE(std::isnan(fx));
+    using dem::lanes::Real;
+    Real lx = Real{} + 1e-10, ly{}, lz{}, gx, gy, gz;
+    part.cap(Real{}, Real{}, Real{}, Real{} + 1.0, part.compliance(), lx, ly, lz, gx, gy, gz);
+    for (int l = 0; l < dem::lanes::width; ++l) EXPECT_TRUE(std::isnan(gx[l])) << l;
+}
+
 TEST(Capillary, DecayLengthAndRuptureDistanceMatchTable22) {
     auto const c = capillary();
     // docs/physics.md 2.2 table, lambda column (4 digits: the table used V_b = (0.1 <d>)^3 unrounded,

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <random>
 
 namespace {
@@ -85,6 +86,16 @@ Real randomLanes(std::mt19937_64& random, int k) {
         x[l] = k % 3 == 0 ? std::pow(10.0, exponent(random)) : (k % 3 == 1 ? contact(random) : subnormal(random));
     }
     return x;
+}
+
+TEST(Lanes, RsqrtOfInfinityIsNotANumberInEveryBuild) {
+    // An overflowed square (a trial force of kt 1e300) must fail the run's finiteness checks the
+    // same way whatever the instruction set: not give 1/sqrt(inf) = 0, a silent zero force.
+    double const inf = std::numeric_limits<double>::infinity();
+    Real const y = dem::lanes::rsqrt(Real{} + inf);
+    for (int l = 0; l < width; ++l) EXPECT_TRUE(std::isnan(y[l])) << l;
+    EXPECT_TRUE(std::isnan(dem::lanes::rsqrt(inf)));
+    EXPECT_EQ(dem::lanes::rsqrt(4.0), 0.5);
 }
 
 TEST(Lanes, RsqrtIsWithinFourUlpsInEveryLane) {

@@ -92,13 +92,19 @@ void decompose(fs::path const& root, int nx, int ny, std::string const& options 
 
 std::string latest(fs::path const& root) { return dem::caseio::CaseDirectory(root).latestTime()->name; }
 
-/// compareFrames.py's verdict on two time folders (bit for bit where tolerance is 0).
-void expectSameFrames(fs::path const& a, fs::path const& b, double tolerance) {
+/// compareFrames.py's verdict on two time folders (bit for bit where tolerance is 0); forces may
+/// differ by forceFloor newtons besides (compareFrames.py --force-floor).
+void expectSameFrames(fs::path const& a, fs::path const& b, double tolerance, double forceFloor = 0.0) {
     std::string options = a.string() + " " + b.string();
     if (tolerance > 0.0) {
         std::ostringstream t;
         t << tolerance;
         options += " --relative " + t.str();
+    }
+    if (forceFloor > 0.0) {
+        std::ostringstream t;
+        t << forceFloor;
+        options += " --force-floor " + t.str();
     }
     auto const r = shell("/usr/bin/python3 " + compare.string() + " " + options);
     std::cout << r.output;  // the largest differences, for the record
@@ -280,7 +286,12 @@ TEST_F(ParallelRun, GrainsCrossingTheSeamsKeepTheirHistoryAndTheSerialState) {
     EXPECT_EQ(after.radius, before.radius);  // every grain once, its size (and mass) its own
     EXPECT_EQ(after.pairs, serial.pairs);
     EXPECT_EQ(after.bridges, serial.bridges);
-    expectSameFrames(serial_.path() / end, parallel_.path() / end, 1e-9);
+    // The ranks sum each grain's forces in another order: after 200 steps the positions differ by
+    // a few ulps (5e-18 m, 3 ulps, seen in an AVX2 build), which the 1e6 N/m contacts turn into
+    // 5e-12 N, 3e-8 of the largest force. The floor is 8 ulps of a 1.5 cm position times k_n
+    // (1.4e-11 N); a lost spring or bridge would differ by its own force, 1e-5 N and more.
+    double const ulp = std::nextafter(0.0145, 1.0) - 0.0145;
+    expectSameFrames(serial_.path() / end, parallel_.path() / end, 1e-9, 8.0 * ulp * 1e6);
     // energy.dat's sums over all ranks: the serial ones to its 10 digits, the same number of rows.
     auto const a = energyRows(serial_.path()).rows, b = energyRows(parallel_.path()).rows;
     ASSERT_EQ(a.size(), b.size());

@@ -1,13 +1,16 @@
 #!/usr/bin/python3
 """Compare two time folders grain by grain and pair by pair (by ids), as the parallel tests do.
 
-    compareFrames.py A B [--relative TOL]
+    compareFrames.py A B [--relative TOL] [--force-floor F]
 
 A and B are time folders (particles.vtp, contacts.vtp). Exit 0 where the two hold the same grains
 (ids) with the same position, velocity, angular velocity, force and radius, and the same pairs
 with the same normal and tangential force, spring and bridge: bit for bit by default, else within
 TOL times the largest magnitude of each array over the frame (a contact network's forces span
-decades: a weak pair's force is compared at the strongest's scale). Prints the largest
+decades: a weak pair's force is compared at the strongest's scale). With --force-floor F the
+forces (force, normalForce, tangentialForce) may differ by F newtons besides: the floor a contact
+spring puts on agreement, k_n times the positions' round-off (two runs whose positions differ by
+one ulp, 1.7e-18 m at 1.5 cm, differ by 1.7e-12 N in a 1e6 N/m contact). Prints the largest
 differences. Reads the files with VTK's Python module (Debian's python3-vtk9).
 """
 import sys
@@ -60,14 +63,17 @@ def pairs(folder):
     return out
 
 
-def compare(what, a, b, tolerance):
+FORCES = ('force', 'normalForce', 'tangentialForce')
+
+
+def compare(what, a, b, tolerance, forceFloor):
     names = next(iter(a.values())).keys() if a else []
     failed = []
     for n in names:
         largest = max((abs(x) for e in a.values() for x in e[n]), default=0.0)
         worst = max((abs(x - y) for k in a for x, y in zip(a[k][n], b[k][n])), default=0.0)
         print(f'{what} {n}: largest difference {worst:.3g} (largest magnitude {largest:.3g})')
-        if worst > tolerance * largest:
+        if worst > tolerance * largest + (forceFloor if n in FORCES else 0.0):
             failed.append(f'{what} {n}')
     return failed
 
@@ -79,6 +85,11 @@ def main():
         at = args.index('--relative')
         tolerance = float(args[at + 1])
         del args[at:at + 2]
+    forceFloor = 0.0
+    if '--force-floor' in args:
+        at = args.index('--force-floor')
+        forceFloor = float(args[at + 1])
+        del args[at:at + 2]
     if len(args) != 2:
         raise SystemExit(__doc__)
     ga, gb = grains(args[0]), grains(args[1])
@@ -88,7 +99,7 @@ def main():
     if pa.keys() != pb.keys():
         raise SystemExit(f'FAIL: the pairs differ ({len(pa)} and {len(pb)}; {len(pa.keys() ^ pb.keys())} in one only)')
     print(f'{len(ga)} grains and {len(pa)} pairs in both')
-    failed = compare('grains', ga, gb, tolerance) + compare('pairs', pa, pb, tolerance)
+    failed = compare('grains', ga, gb, tolerance, forceFloor) + compare('pairs', pa, pb, tolerance, forceFloor)
     if failed:
         raise SystemExit('FAIL: ' + ', '.join(failed))
     print('OK')

@@ -64,7 +64,9 @@ inline __m512d select(__mmask8 m, __m512d a, __m512d b) { return _mm512_mask_ble
 inline __m256d select(__m256d m, __m256d a, __m256d b) { return _mm256_blendv_pd(b, a, m); }
 #endif
 
-/// 1 / sqrt(a) of each lane, for a > 0 and finite. With AVX-512 the hardware's estimate
+/// 1 / sqrt(a) of each lane, for a > 0 and finite; NaN for a = +inf in every build (an
+/// overflowed square, e.g. of a trial force, is a numerical failure the run's checks catch, not a
+/// silent zero; the Newton steps give NaN there, and elsewhere 0 a is added). With AVX-512 the hardware's estimate
 /// (relative error below 2^-14) refined by two Newton steps, y <- y (3/2 - a y^2 / 2), each of
 /// which squares the error: within 4 ulps of the correctly rounded result for a normal a (3
 /// seen), and to 1e-15 for a subnormal one (tests/core/LanesTest.cpp); all on the multiply-add
@@ -82,7 +84,7 @@ inline Real rsqrt(Real a) {
     }
     return reinterpret_cast<Real>(y);
 #else
-    return 1.0 / sqrt(a);
+    return 1.0 / sqrt(a) + 0.0 * a;
 #endif
 }
 
@@ -168,7 +170,7 @@ inline bool any(Mask m) {
 }
 
 inline double sqrt(double a) { return std::sqrt(a); }
-inline double rsqrt(double a) { return 1.0 / std::sqrt(a); }
+inline double rsqrt(double a) { return 1.0 / std::sqrt(a) + 0.0 * a; }  // NaN for +inf, as the lanes
 inline double sqrtRatio(double a, double b) { return std::sqrt(a / b); }
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline double max(double a, double b) { return a > b ? a : b; }
