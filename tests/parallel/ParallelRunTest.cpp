@@ -112,6 +112,17 @@ void expectSameFrames(fs::path const& a, fs::path const& b, double tolerance, do
     EXPECT_NE(r.output.find("OK"), std::string::npos) << r.output;
 }
 
+/// The forces' floor of agreement after a few hundred steps on other numbers of ranks: the ranks
+/// sum each grain's forces in another order, so after 200 steps the positions differ by a few
+/// ulps (5e-18 m, 3 ulps, in an AVX2 build; 8.7e-18 m, 5 ulps, in a portable one), which the 1e6
+/// N/m contacts turn into some 5e-12 N, 3e-8 of the largest force. The floor: 8 ulps of a 1.5 cm
+/// position times k_n, 1.4e-11 N; a lost spring or bridge would differ by its own force, 1e-5 N
+/// and more.
+double roundOffForce() {
+    double const ulp = std::nextafter(0.0145, 1.0) - 0.0145;
+    return 8.0 * ulp * 1e6;
+}
+
 class ParallelRun : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -286,12 +297,7 @@ TEST_F(ParallelRun, GrainsCrossingTheSeamsKeepTheirHistoryAndTheSerialState) {
     EXPECT_EQ(after.radius, before.radius);  // every grain once, its size (and mass) its own
     EXPECT_EQ(after.pairs, serial.pairs);
     EXPECT_EQ(after.bridges, serial.bridges);
-    // The ranks sum each grain's forces in another order: after 200 steps the positions differ by
-    // a few ulps (5e-18 m, 3 ulps, seen in an AVX2 build), which the 1e6 N/m contacts turn into
-    // 5e-12 N, 3e-8 of the largest force. The floor is 8 ulps of a 1.5 cm position times k_n
-    // (1.4e-11 N); a lost spring or bridge would differ by its own force, 1e-5 N and more.
-    double const ulp = std::nextafter(0.0145, 1.0) - 0.0145;
-    expectSameFrames(serial_.path() / end, parallel_.path() / end, 1e-9, 8.0 * ulp * 1e6);
+    expectSameFrames(serial_.path() / end, parallel_.path() / end, 1e-9, roundOffForce());
     // energy.dat's sums over all ranks: the serial ones to its 10 digits, the same number of rows.
     auto const a = energyRows(serial_.path()).rows, b = energyRows(parallel_.path()).rows;
     ASSERT_EQ(a.size(), b.size());
@@ -373,7 +379,7 @@ TEST_F(ParallelRun, AReconstructedRunResumesSeriallyAndOnAnotherNumberOfRanks) {
     ASSERT_EQ(r.status, 0) << r.output;
     run("reconstructCase", parallel_.path(), "-latestTime");
     std::string const end = latest(serial_.path());
-    expectSameFrames(serial_.path() / end, parallel_.path() / end, 1e-9);
+    expectSameFrames(serial_.path() / end, parallel_.path() / end, 1e-9, roundOffForce());
 }
 
 /// The case's files, names and sizes, to show that a refused run wrote nothing.
