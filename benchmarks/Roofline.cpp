@@ -85,52 +85,41 @@ double medianSeconds(int repeat, F&& f) {
     return median(t);
 }
 
-/// Fused multiply-adds of lanes on 12 independent chains in registers (more than the units'
-/// latency times their count): the multiply-add units' peak [flop/s].
-double fmaPeak(int repeat) {
+/// `chains` independent chains of lanes, each advanced `iterations` times by step (one operation
+/// of the units measured), in registers: the chains are locals of the timed body (an empty asm on
+/// each made GCC keep the array in memory), and IEEE arithmetic forbids folding the steps.
+/// Returns lane-steps per second; `first` + c `spacing` starts chain c.
+template <int chains, class Step>
+double laneStepsPerSecond(int repeat, long long iterations, double first, double spacing, Step step) {
     using lanes::Real;
-    constexpr int chains = 12;
-    long long const iterations = 50'000'000;
     double sink = 0.0;
     double const s = medianSeconds(repeat, [&] {
-        // Locals of the timed body, so that they live in registers.
-        Real a0 = lanes::broadcast(1.00), a1 = lanes::broadcast(1.01), a2 = lanes::broadcast(1.02);
-        Real a3 = lanes::broadcast(1.03), a4 = lanes::broadcast(1.04), a5 = lanes::broadcast(1.05);
-        Real a6 = lanes::broadcast(1.06), a7 = lanes::broadcast(1.07), a8 = lanes::broadcast(1.08);
-        Real a9 = lanes::broadcast(1.09), a10 = lanes::broadcast(1.10), a11 = lanes::broadcast(1.11);
-        Real const b = lanes::broadcast(0.999999), d = lanes::broadcast(1e-7);
+        std::array<Real, chains> a;
+        for (int c = 0; c < chains; ++c) a[static_cast<std::size_t>(c)] = lanes::broadcast(first + spacing * c);
         for (long long k = 0; k < iterations; ++k) {
-            // Each contracted into one fused multiply-add; the empty asm keeps them apart.
-            a0 = a0 * b + d, a1 = a1 * b + d, a2 = a2 * b + d, a3 = a3 * b + d, a4 = a4 * b + d, a5 = a5 * b + d;
-            a6 = a6 * b + d, a7 = a7 * b + d, a8 = a8 * b + d, a9 = a9 * b + d, a10 = a10 * b + d, a11 = a11 * b + d;
-            asm volatile("" : "+v"(a0), "+v"(a1), "+v"(a2), "+v"(a3), "+v"(a4), "+v"(a5), "+v"(a6), "+v"(a7), "+v"(a8),
-                         "+v"(a9), "+v"(a10), "+v"(a11));
+            for (auto& x : a) x = step(x);
         }
-        sink += (a0 + a1 + a2 + a3 + a4 + a5 + a6 + a7 + a8 + a9 + a10 + a11)[0];
+        Real total{};
+        for (auto const& x : a) total += x;
+        sink += total[0];
     });
     if (!std::isfinite(sink)) std::abort();
-    return 2.0 * lanes::width * chains * static_cast<double>(iterations) / s;
+    return static_cast<double>(lanes::width) * chains * static_cast<double>(iterations) / s;
+}
+
+/// Fused multiply-adds of lanes on 12 independent chains (more than the units' latency times
+/// their count): the multiply-add units' peak [flop/s].
+double fmaPeak(int repeat) {
+    lanes::Real const b = lanes::broadcast(0.999999), d = lanes::broadcast(1e-7);
+    // x b + d is contracted into one fused multiply-add: 2 flops a lane.
+    return 2.0 * laneStepsPerSecond<12>(repeat, 50'000'000, 1.0, 0.01, [b, d](lanes::Real x) { return x * b + d; });
 }
 
 /// Square roots of lanes on 8 independent chains: the divider's throughput [roots/s].
 double sqrtThroughput(int repeat) {
-    using lanes::Real;
-    constexpr int chains = 8;
-    long long const iterations = 4'000'000;
-    double sink = 0.0;
-    double const s = medianSeconds(repeat, [&] {
-        Real a0 = lanes::broadcast(2.0), a1 = lanes::broadcast(3.0), a2 = lanes::broadcast(4.0), a3 = lanes::broadcast(5.0);
-        Real a4 = lanes::broadcast(6.0), a5 = lanes::broadcast(7.0), a6 = lanes::broadcast(8.0), a7 = lanes::broadcast(9.0);
-        Real const one = lanes::broadcast(1.0);
-        for (long long k = 0; k < iterations; ++k) {  // each stays near 2.6: no overflow
-            a0 = lanes::sqrt(a0) + one, a1 = lanes::sqrt(a1) + one, a2 = lanes::sqrt(a2) + one, a3 = lanes::sqrt(a3) + one;
-            a4 = lanes::sqrt(a4) + one, a5 = lanes::sqrt(a5) + one, a6 = lanes::sqrt(a6) + one, a7 = lanes::sqrt(a7) + one;
-            asm volatile("" : "+v"(a0), "+v"(a1), "+v"(a2), "+v"(a3), "+v"(a4), "+v"(a5), "+v"(a6), "+v"(a7));
-        }
-        sink += (a0 + a1 + a2 + a3 + a4 + a5 + a6 + a7)[0];
-    });
-    if (!std::isfinite(sink)) std::abort();
-    return static_cast<double>(lanes::width) * chains * static_cast<double>(iterations) / s;
+    lanes::Real const one = lanes::broadcast(1.0);
+    // Each chain stays near 2.6: no overflow.
+    return laneStepsPerSecond<8>(repeat, 4'000'000, 2.0, 1.0, [one](lanes::Real x) { return lanes::sqrt(x) + one; });
 }
 
 /// a[i] = b[i] + s c[i] over n doubles: bytes per second counting 24 bytes an element (the

@@ -45,7 +45,7 @@ RollingDry rollingLaw(double friction = rollingFriction) {
 /// (the arm a = R - h/2 is R within 1e-8 here: h = m g / k_n < 7e-12 m).
 double thresholdTangent() {
     double const r = smallDiameter / 2;
-    return rollingFriction * contact::ElasticPlasticRolling::reducedRadius(r, wallRadius) / r;
+    return rollingFriction * contact::reducedRadius(r, wallRadius) / r;
 }
 
 struct Run {
@@ -64,7 +64,7 @@ Run roll(double alphaDegrees, double t1, double t2) {
     RollingDry const law = rollingLaw();
     solver::TimeLoop<RollingDry> loop(law, runControl(dt0), scene);
     auto const n1 = static_cast<long>(std::lround(t1 / dt0)), n2 = static_cast<long>(std::lround(t2 / dt0));
-    double const reduced = contact::ElasticPlasticRolling::reducedRadius(p.radius[0], p.radius[1]);
+    double const reduced = contact::reducedRadius(p.radius[0], p.radius[1]);
     Run r{};
     r.leastCapRatio = 1e300;
     auto const [v1, x1] = advanceSampling(loop, p, n1, n2, [&](pairloop::PairForceRecord const& record) {

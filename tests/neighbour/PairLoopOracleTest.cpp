@@ -227,7 +227,7 @@ void compareWithOracle(bool withConstants, unsigned seed, int threads = 1, Loop 
                     EXPECT_LE((m - expected).norm(), 1e-10 * expected.norm())
                         << i << " " << j << ": " << m.transpose() << " against " << expected.transpose();
                     double const limit = law.rolling.friction *
-                                         contact::ElasticPlasticRolling::reducedRadius(loopGrains.radius[i], loopGrains.radius[j]) *
+                                         contact::reducedRadius(loopGrains.radius[i], loopGrains.radius[j]) *
                                          oracle.contactForce[{i, j}];
                     // The oracle's f_contact (k_n h - gamma_n dg/dt, which cancels where a contact opens) is the
                     // loop's to about 1e-11 (seen), so the cap holds to 1e-10 here; the law's own cap, exact to

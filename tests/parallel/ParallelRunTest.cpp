@@ -96,16 +96,14 @@ std::string latest(fs::path const& root) { return dem::caseio::CaseDirectory(roo
 /// differ by forceFloor newtons besides (compareFrames.py --force-floor).
 void expectSameFrames(fs::path const& a, fs::path const& b, double tolerance, double forceFloor = 0.0) {
     std::string options = a.string() + " " + b.string();
-    if (tolerance > 0.0) {
+    auto const option = [&options](char const* name, double value) {
+        if (value <= 0.0) return;
         std::ostringstream t;
-        t << tolerance;
-        options += " --relative " + t.str();
-    }
-    if (forceFloor > 0.0) {
-        std::ostringstream t;
-        t << forceFloor;
-        options += " --force-floor " + t.str();
-    }
+        t << value;
+        options += std::string(" ") + name + " " + t.str();
+    };
+    option("--relative", tolerance);
+    option("--force-floor", forceFloor);
     auto const r = shell("/usr/bin/python3 " + compare.string() + " " + options);
     std::cout << r.output;  // the largest differences, for the record
     EXPECT_EQ(r.status, 0) << r.output;

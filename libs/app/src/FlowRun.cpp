@@ -467,7 +467,7 @@ std::string packScene(solver::Scene const& scene) {
     putBytes(out, h.tangentialForce.data(), static_cast<std::size_t>(h.tangentialForce.size()));
     putBytes(out, h.tangentialSpring.data(), static_cast<std::size_t>(h.tangentialSpring.size()));
     putBytes(out, h.bridge.data(), h.bridge.size());
-    putBytes(out, h.rollingTorque.data(), static_cast<std::size_t>(h.rollingTorque.size()));
+    if (h.rolling) putBytes(out, h.rollingTorque.data(), static_cast<std::size_t>(h.rollingTorque.size()));
     return out;
 }
 
@@ -504,9 +504,11 @@ void appendScene(std::string const& in, solver::Scene& into) {
     getBytes(in, at, h.tangentialSpring.data() + 3 * m0, static_cast<std::size_t>(3 * m));
     std::copy(old.bridge.begin(), old.bridge.end(), h.bridge.begin());
     getBytes(in, at, h.bridge.data() + m0, static_cast<std::size_t>(m));
-    h.rollingTorque.leftCols(m0) = old.rollingTorque;
-    getBytes(in, at, h.rollingTorque.data() + 3 * m0, static_cast<std::size_t>(3 * m));
-    if (header[2] != 0) h.rolling = true;
+    h.rollingTorque.leftCols(m0) = old.rollingTorque;  // the new columns are zero (ContactArrays::resize)
+    if (header[2] != 0) {
+        getBytes(in, at, h.rollingTorque.data() + 3 * m0, static_cast<std::size_t>(3 * m));
+        h.rolling = true;
+    }
 }
 
 /// The subdomain's own grains and the pairs it owns (solver::ownsPair) of a frame of its arrays.

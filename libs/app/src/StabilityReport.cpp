@@ -92,7 +92,7 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
             }
             // The undamped collision reaching h: m* v^2 / 2 = (2/5) k_H h^(5/2); t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5).
             double const speed = std::sqrt(0.8 * constants[0] * std::pow(h, 2.5) / cand.mass);
-            double const reduced = contact::HertzSpringDashpot::reducedRadius(cand.radiusI, cand.radiusJ);
+            double const reduced = contact::reducedRadius(cand.radiusI, cand.radiusJ);
             collision.contactTimeClamped =
                 2.868 * std::pow(cand.mass * cand.mass / (reduced * hertz.effectiveModulus * hertz.effectiveModulus * speed), 0.2);
             collision.restitutionClamped = g.restitution;
@@ -106,7 +106,7 @@ StabilityReport reportStability(ParticleArrays const& p, GranularProperties cons
         // omega_r^2 = k_r (1/I_i + 1/I_j) (docs/physics.md 3.4).
         double rollingLimit = std::numeric_limits<double>::infinity();
         if (rolling) {
-            double const reduced = contact::ElasticPlasticRolling::reducedRadius(cand.radiusI, cand.radiusJ);
+            double const reduced = contact::reducedRadius(cand.radiusI, cand.radiusJ);
             rollingLimit = 2.0 / std::sqrt(kt * reduced * reduced * cand.inverseInertia);
             rollingLine += format(" %.3f", dt / rollingLimit) + " (" + cand.name + ")";
         }

@@ -166,10 +166,11 @@ struct ContactLaw {
             Real const rate = lanes::load(b.separationRate + m);
             auto const touching = gap < 0.0;
             Real const zero{};
+            Real const overlap = lanes::max(-gap, zero);
+            auto const tc = columns<normalColumns, tangentialColumns>(b, m);
             Real sx = lanes::load(b.sx + m), sy = lanes::load(b.sy + m), sz = lanes::load(b.sz + m), fx, fy, fz, contactForce;
-            contactBody(touching, lanes::max(-gap, zero), rate, lanes::load(b.vx + m), lanes::load(b.vy + m), lanes::load(b.vz + m),
-                        columns<0, normalColumns>(b, m), columns<normalColumns, tangentialColumns>(b, m), compliance,
-                        contactForce, sx, sy, sz, fx, fy, fz);
+            contactBody(touching, overlap, rate, lanes::load(b.vx + m), lanes::load(b.vy + m), lanes::load(b.vz + m),
+                        columns<0, normalColumns>(b, m), tc, compliance, contactForce, sx, sy, sz, fx, fy, fz);
             lanes::store(b.sx + m, sx);
             lanes::store(b.sy + m, sy);
             lanes::store(b.sz + m, sz);
@@ -179,11 +180,9 @@ struct ContactLaw {
             if constexpr (hasRolling) {
                 auto& r = b.rolling;  // the torque on i, in and out; zero where the grains do not touch
                 Real mx = lanes::load(r.mx + m), my = lanes::load(r.my + m), mz = lanes::load(r.mz + m);
-                Real const overlap = lanes::max(-gap, zero);
                 rolling.apply(lanes::load(b.nx + m), lanes::load(b.ny + m), lanes::load(b.nz + m), lanes::load(r.wx + m),
                               lanes::load(r.wy + m), lanes::load(r.wz + m), lanes::load(b.radiusI + m), lanes::load(b.radiusJ + m),
-                              tangentialStiffness(overlap, columns<normalColumns, tangentialColumns>(b, m)), contactForce, dt, mx,
-                              my, mz);
+                              tangentialStiffness(overlap, tc), contactForce, dt, mx, my, mz);
                 lanes::store(r.mx + m, lanes::select(touching, mx, zero));
                 lanes::store(r.my + m, lanes::select(touching, my, zero));
                 lanes::store(r.mz + m, lanes::select(touching, mz, zero));
@@ -267,9 +266,9 @@ private:
             Eigen::Vector3d const& v = k.tangentialVelocity;
             double sx = s.tangentialSpring.x(), sy = s.tangentialSpring.y(), sz = s.tangentialSpring.z(), fx, fy, fz;
             Tangential::advance(n.x(), n.y(), n.z(), v.x(), v.y(), v.z(), dt, -g.gap, sx, sy, sz);
-            contactBody(true, -g.gap, k.separationRate, v.x(), v.y(), v.z(), columns<0, normalColumns>(constants),
-                        columns<normalColumns, tangentialColumns>(constants), tangential.compliance(), f.contactForce, sx, sy, sz,
-                        fx, fy, fz);
+            auto const tc = columns<normalColumns, tangentialColumns>(constants);
+            contactBody(true, -g.gap, k.separationRate, v.x(), v.y(), v.z(), columns<0, normalColumns>(constants), tc,
+                        tangential.compliance(), f.contactForce, sx, sy, sz, fx, fy, fz);
             s.tangentialSpring = Eigen::Vector3d(sx, sy, sz);
             f.tangential = Eigen::Vector3d(fx, fy, fz);
             f.normal = f.contactForce;
@@ -278,8 +277,7 @@ private:
                 Eigen::Vector3d const& w = k.relativeSpin;
                 double mx = rollingTorque.x(), my = rollingTorque.y(), mz = rollingTorque.z();
                 rolling.apply(n.x(), n.y(), n.z(), w.x(), w.y(), w.z(), g.radiusI, g.radiusJ,
-                              tangentialStiffness(-g.gap, columns<normalColumns, tangentialColumns>(constants)), f.contactForce, dt,
-                              mx, my, mz);
+                              tangentialStiffness(-g.gap, tc), f.contactForce, dt, mx, my, mz);
                 rollingTorque = Eigen::Vector3d(mx, my, mz);
                 f.rollingTorque = rollingTorque;
             }

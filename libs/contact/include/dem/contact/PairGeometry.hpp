@@ -9,6 +9,12 @@
 
 namespace dem::contact {
 
+/// R* = R_i R_j / (R_i + R_j) [m], of one pair (double) or of lanes of pairs (lanes::Real).
+template <class T>
+T reducedRadius(T radiusI, T radiusJ) {
+    return radiusI * radiusJ / (radiusI + radiusJ);
+}
+
 struct PairGeometry {
     Eigen::Vector3d normal;  ///< n, unit, from j to i
     double gap;              ///< g [m]

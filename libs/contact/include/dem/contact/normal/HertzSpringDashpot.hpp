@@ -1,6 +1,7 @@
 #pragma once
 /// \file HertzSpringDashpot.hpp
 
+#include "dem/contact/PairGeometry.hpp"
 #include "dem/simd/Lanes.hpp"
 
 #include <array>
@@ -42,8 +43,6 @@ struct HertzSpringDashpot {
         double const stiffness = 4.0 / 3.0 * effectiveModulus * std::sqrt(reducedRadius(radiusI, radiusJ));
         return {stiffness, dampingRatio * std::sqrt(stiffness * effectiveMass(density, radiusI, radiusJ))};
     }
-    /// R* = R_i R_j / (R_i + R_j) [m].
-    static double reducedRadius(double radiusI, double radiusJ) { return radiusI * radiusJ / (radiusI + radiusJ); }
     /// m* = m_i m_j / (m_i + m_j) of two spheres of density rho [kg].
     static double effectiveMass(double density, double radiusI, double radiusJ) {
         double const ci = radiusI * radiusI * radiusI, cj = radiusJ * radiusJ * radiusJ;

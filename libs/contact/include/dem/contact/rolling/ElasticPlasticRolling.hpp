@@ -1,6 +1,7 @@
 #pragma once
 /// \file ElasticPlasticRolling.hpp
 
+#include "dem/contact/PairGeometry.hpp"
 #include "dem/contact/tangential/CoulombSpringDashpot.hpp"
 #include "dem/simd/Lanes.hpp"
 
@@ -21,12 +22,6 @@ namespace dem::contact {
 /// and is dropped when the grains part. No dashpot: EPSD2 has none.
 struct ElasticPlasticRolling {
     double friction = 0.0;  ///< mu_r [-], the rolling friction coefficient
-
-    /// R* = R_i R_j / (R_i + R_j) [m].
-    template <class T>
-    static T reducedRadius(T radiusI, T radiusJ) {
-        return radiusI * radiusJ / (radiusI + radiusJ);
-    }
 
     /// One pair (T = double) or lanes of pairs (T = lanes::Real), the same arithmetic: n the unit
     /// normal, w = w_i - w_j, kt the tangential stiffness at this overlap [N/m], f_contact [N],

@@ -38,7 +38,7 @@ struct MindlinSpringDashpot {
     static constexpr int constantColumns = 3;
     using Constants = std::array<double, constantColumns>;
     Constants constants(double radiusI, double radiusJ) const {
-        double const stiffness = 8.0 * effectiveShearModulus * std::sqrt(HertzSpringDashpot::reducedRadius(radiusI, radiusJ));
+        double const stiffness = 8.0 * effectiveShearModulus * std::sqrt(reducedRadius(radiusI, radiusJ));
         double const mass = HertzSpringDashpot::effectiveMass(density, radiusI, radiusJ);
         return {stiffness, 1.0 / stiffness, 2.0 * dampingRatio * std::sqrt(stiffness * mass / 6.0)};
     }
