@@ -15,27 +15,38 @@ option(DEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEM_BUILD_BENCHMARKS "Build the benchmarks (benchmarks/, not run by ctest)" ON)
 # On by default: the pair kernels' lanes take the build machine's vector width (8 doubles with
 # AVX-512, 2 with the x86-64 baseline's SSE2; 1.21x on the dry flow here). OFF builds binaries that
-# run on any x86-64 and give the same bits on each of them.
+# run on any x86-64; the time-loop applications then start their variant for the processor's
+# x86-64 level (DEM_INSTRUCTION_SET_VARIANTS below), and DEM_INSTRUCTION_SET=baseline at run time
+# gives the same bits on every x86-64.
 option(DEM_NATIVE "Tune for the build machine (-march=native)" ON)
 option(DEM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; etc/robustness/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # sqrt without the errno branch (no code here reads errno): one compare and jump less per square root.
 add_compile_options(-fno-math-errno)
-if(DEM_NATIVE)
-  include(CheckCXXCompilerFlag)
+include(CheckCXXCompilerFlag)
+# Set by a portable build for the variants it builds of the time-loop applications (below): this
+# build is then one x86-64 level's (-march=<level>), its executables go to bin/<level>/.
+set(DEM_INSTRUCTION_SET_LEVEL "" CACHE STRING "internal: the x86-64 level of a portable build's variant")
+mark_as_advanced(DEM_INSTRUCTION_SET_LEVEL)
+set(DEM_NATIVE_ACTIVE OFF)
+if(DEM_INSTRUCTION_SET_LEVEL)
+  add_compile_options(-march=${DEM_INSTRUCTION_SET_LEVEL})
+elseif(DEM_NATIVE)
   check_cxx_compiler_flag(-march=native DEM_HAVE_MARCH_NATIVE)
   if(DEM_HAVE_MARCH_NATIVE)
+    set(DEM_NATIVE_ACTIVE ON)
     add_compile_options(-march=native)
-    # GCC 12's AVX-512 intrinsics start from _mm512_undefined_*(), which its -Wmaybe-uninitialized
-    # reports once they are inlined (in Eigen's reductions and the pair loop's scan): false
-    # positives inside the compiler's own header: 427 of the tuned build's 428 warnings.
-    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-      add_compile_options(-Wno-maybe-uninitialized)
-    endif()
   else()
     message(STATUS "DEM_NATIVE: the compiler does not take -march=native; building for its default target")
   endif()
+endif()
+# GCC 12's AVX-512 intrinsics start from _mm512_undefined_*(), which its -Wmaybe-uninitialized
+# reports once they are inlined (in Eigen's reductions and the pair loop's scan): false positives
+# inside the compiler's own header: 427 of the tuned build's 428 warnings.
+if((DEM_INSTRUCTION_SET_LEVEL OR DEM_NATIVE_ACTIVE) AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -44,8 +55,35 @@ find_package(MPI COMPONENTS CXX)     # optional: wetFlowSolver -parallel (Open M
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
-# The five executables land in bin/ at the top of the repository (docs/user/case-format.md).
+# The five executables land in bin/ at the top of the repository (docs/user/case-format.md); a
+# level's variants in bin/<level>/.
 set(DEM_BIN_DIR ${CMAKE_SOURCE_DIR}/bin)
+if(DEM_INSTRUCTION_SET_LEVEL)
+  set(DEM_BIN_DIR ${CMAKE_SOURCE_DIR}/bin/${DEM_INSTRUCTION_SET_LEVEL})
+endif()
+
+# A portable build (DEM_NATIVE OFF) on x86-64 also builds packGenerator, baseGlue and wetFlowSolver
+# for these levels, and its own executables start the best one the processor runs
+# (libs/app/include/dem/app/InstructionSet.hpp; docs/user/getting-started.md). Empty: none.
+set(dem_default_variants "")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  check_cxx_compiler_flag(-march=x86-64-v4 DEM_HAVE_MARCH_X86_64_V4)
+  if(DEM_HAVE_MARCH_X86_64_V4)
+    set(dem_default_variants "x86-64-v3;x86-64-v4")
+  endif()
+endif()
+set(DEM_INSTRUCTION_SET_VARIANTS "${dem_default_variants}" CACHE STRING
+    "x86-64 levels a portable build also builds the time-loop applications for (empty: none)")
+foreach(level ${DEM_INSTRUCTION_SET_VARIANTS})
+  if(NOT level MATCHES "^x86-64-v[34]$")
+    message(FATAL_ERROR "DEM_INSTRUCTION_SET_VARIANTS: '${level}': expected x86-64-v3 or x86-64-v4 (a list, or empty for none)")
+  endif()
+endforeach()
+if(DEM_NATIVE_ACTIVE OR DEM_INSTRUCTION_SET_LEVEL)
+  set(DEM_VARIANTS_BUILT "")  # a native build, or a variant itself: no variants
+else()
+  set(DEM_VARIANTS_BUILT ${DEM_INSTRUCTION_SET_VARIANTS})
+endif()
 
 add_subdirectory(libs)
 add_subdirectory(applications)

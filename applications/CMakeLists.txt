@@ -27,3 +27,34 @@ dem_add_application(decomposeCase   dem::application)
 dem_add_application(reconstructCase dem::application)
 dem_add_application(caseDict        dem::tools)
 dem_add_application(parameterStudy  dem::tools)
+
+# A portable build's variants (DEM_VARIANTS_BUILT, the top CMakeLists.txt): this source tree built
+# again for each x86-64 level, with only the time-loop applications, into bin/<level>/. The
+# baseline's executables depend on them, so that what the tests run is complete.
+if(DEM_VARIANTS_BUILT)
+  include(ExternalProject)
+  set(dem_variant_apps packGenerator baseGlue wetFlowSolver)
+  foreach(level ${DEM_VARIANTS_BUILT})
+    if(CMAKE_GENERATOR MATCHES "Makefiles")
+      set(build_command $(MAKE) ${dem_variant_apps})  # under the top make's job server
+    else()
+      set(build_command ${CMAKE_COMMAND} --build <BINARY_DIR> --target ${dem_variant_apps})
+    endif()
+    ExternalProject_Add(variant-${level}
+      SOURCE_DIR ${PROJECT_SOURCE_DIR}
+      BINARY_DIR ${PROJECT_BINARY_DIR}/variant-${level}
+      CMAKE_ARGS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS} -DDEM_NATIVE=OFF -DDEM_INSTRUCTION_SET_LEVEL=${level}
+                 -DDEM_BUILD_TESTS=OFF -DDEM_BUILD_BENCHMARKS=OFF -DDEM_BUILD_FUZZERS=OFF
+      BUILD_COMMAND ${build_command}
+      INSTALL_COMMAND ""
+      BUILD_ALWAYS ON)
+    foreach(app ${dem_variant_apps})
+      if(TARGET ${app})
+        add_dependencies(${app} variant-${level})
+      endif()
+    endforeach()
+  endforeach()
+  string(REPLACE ";" "," dem_variant_list "${DEM_VARIANTS_BUILT}")
+  message(STATUS "Portable build: the time-loop applications also for ${dem_variant_list} (bin/<level>/)")
+endif()

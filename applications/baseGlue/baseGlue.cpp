@@ -2,6 +2,7 @@
 // glued grains, settling under gravity. See BaseGlueRun.hpp.
 
 #include "dem/app/BaseGlueRun.hpp"
+#include "dem/app/InstructionSet.hpp"
 #include "dem/caseio/Arguments.hpp"
 #include "dem/caseio/GuardedMain.hpp"
 
@@ -9,6 +10,8 @@
 
 int main(int argc, char* argv[]) {
     return dem::caseio::guardedMain("baseGlue", [&] {
+        // A portable build runs its variant for this processor in place of this process.
+        dem::app::enterInstructionSet("baseGlue", argv);
         dem::caseio::CommandLine commandLine({"baseGlue",
                                               "Turns the compacted box of constant/packing into the flow sample: periodic "
                                               "lateral boundaries with the box's lengths, a rough base of glued grains, "

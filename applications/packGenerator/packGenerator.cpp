@@ -1,6 +1,7 @@
 // packGenerator: the paper's sample preparation, part 1 (section 2.2): a polydisperse packing
 // compacted isotropically in a box by six servo-controlled walls. See PackingRun.hpp.
 
+#include "dem/app/InstructionSet.hpp"
 #include "dem/app/PackingRun.hpp"
 #include "dem/caseio/Arguments.hpp"
 #include "dem/caseio/GuardedMain.hpp"
@@ -9,6 +10,8 @@
 
 int main(int argc, char* argv[]) {
     return dem::caseio::guardedMain("packGenerator", [&] {
+        // A portable build runs its variant for this processor in place of this process.
+        dem::app::enterInstructionSet("packGenerator", argv);
         dem::caseio::CommandLine commandLine({"packGenerator",
                                               "Generates nGrains grains with diameters uniform by volume on [dMin, dMax], "
                                               "places them at random in a box and compacts them isotropically by six "

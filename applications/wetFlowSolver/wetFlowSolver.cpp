@@ -2,6 +2,7 @@
 // Reads the case, starts from the latest time folder, runs to endTime; see FlowRun.hpp.
 
 #include "dem/app/FlowRun.hpp"
+#include "dem/app/InstructionSet.hpp"
 #include "dem/caseio/Arguments.hpp"
 #include "dem/caseio/GuardedMain.hpp"
 #include "dem/caseio/InputError.hpp"
@@ -26,6 +27,8 @@ int main(int argc, char* argv[]) {
     std::ostringstream quiet;
     bool rankZero = true;
     int const status = dem::caseio::guardedMain("wetFlowSolver", [&] {
+        // A portable build runs its variant for this processor in place of this process.
+        dem::app::enterInstructionSet("wetFlowSolver", argv);
         dem::caseio::CommandLine commandLine({"wetFlowSolver",
                                               "Runs the DEM flow of wet (or dry) grains down the rough periodic incline "
                                               "from the latest time folder to endTime, writing time folders, "

@@ -11,7 +11,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <numbers>
+#include <optional>
 #include <random>
 
 namespace {
@@ -519,6 +521,72 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"PeriodShorterThanTwoGrains", "constant/domain", "period  (0 0);", "period (0.001 0);", "must exceed twice"},
                       BadInput{"NegativeRadius", "0/particles.vtp", "0.0004 0.0004", "0.0004 -0.0004", "radius"}),
     [](::testing::TestParamInfo<BadInput> const& param) { return std::string(param.param.name); });
+
+TEST(WetFlowSolver, AnUnknownInstructionSetIsOneClearMessageBeforeAnythingIsRead) {
+    TemporaryCase run("unknownInstructionSet");
+    copyCase(tutorial, run.path());
+    auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet", "env DEM_INSTRUCTION_SET=avx9");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("wetFlowSolver: error: DEM_INSTRUCTION_SET=avx9: expected "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("best"), std::string::npos) << r.output;  // the valid choices
+    EXPECT_EQ(dem::caseio::CaseDirectory(run.path()).times().size(), 1u);  // 0 alone: nothing run
+}
+
+TEST(WetFlowSolver, EveryInstructionSetOfAPortableBuildGivesTheSameFlowToRoundOff) {
+    // A portable build's baseline and its variants for x86-64-v3 and -v4 (those this processor
+    // runs; DEM_INSTRUCTION_SET picks one) on the small wet scene for 6000 steps: each names its
+    // instruction set, all agree to round-off (they differ in the fused multiply-adds and the
+    // lanes' 1/sqrt), with the same contacts and bridges; `best` runs the best of them, bit for bit.
+    struct Run {
+        std::string set;
+        dem::vtkio::ParticleFrame particles;
+        dem::ContactArrays contacts;
+    };
+    std::vector<Run> runs;
+    auto const runWith = [&](std::string const& set) -> std::optional<Run> {
+        TemporaryCase run("instructionSet-" + set);
+        writeWetScene(run.path(), 7);
+        auto const r = runApplication("wetFlowSolver", "-case " + run.path().string() + " -quiet", "env DEM_INSTRUCTION_SET=" + set);
+        if (r.status == 1 && (r.output.find("does not run") != std::string::npos || r.output.find("expected best or") != std::string::npos)) {
+            return std::nullopt;  // not this processor's, or not a portable build
+        }
+        EXPECT_EQ(r.status, 0) << r.output;
+        if (r.status != 0) return std::nullopt;
+        auto const latest = dem::caseio::CaseDirectory(run.path()).latestTime();
+        return Run{r.output.substr(r.output.find("Instruction set: ") + 17, r.output.find(" (", r.output.find("Instruction set: ")) -
+                                                                            r.output.find("Instruction set: ") - 17),
+                   dem::vtkio::readParticles(latest->path / "particles.vtp"), dem::vtkio::readContacts(latest->path / "contacts.vtp")};
+    };
+    for (std::string const set : {"baseline", "x86-64-v3", "x86-64-v4"}) {
+        if (auto r = runWith(set)) {
+            EXPECT_EQ(r->set, set);
+            runs.push_back(std::move(*r));
+        }
+    }
+    if (runs.size() < 2) GTEST_SKIP() << "one instruction set here (a native build, or a processor below x86-64-v3)";
+    auto const& base = runs.front();
+    ASSERT_GT(base.contacts.size(), 20);
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+        auto const& other = runs[k];
+        SCOPED_TRACE(other.set + " against " + base.set);
+        ASSERT_EQ(other.contacts.ids, base.contacts.ids);
+        EXPECT_EQ(other.contacts.bridge, base.contacts.bridge);
+        double const dx = (other.particles.particles.position - base.particles.particles.position).cwiseAbs().maxCoeff();
+        double const dv = (other.particles.particles.velocity - base.particles.particles.velocity).cwiseAbs().maxCoeff();
+        double const vmax = base.particles.particles.velocity.cwiseAbs().maxCoeff();
+        double const fmax = base.contacts.normalForce.cwiseAbs().maxCoeff();
+        double const df = (other.contacts.normalForce - base.contacts.normalForce).cwiseAbs().maxCoeff();
+        std::cout << other.set << " against " << base.set << ": positions " << dx << " m, velocities " << dv / vmax
+                  << " of the largest, normal forces " << df / fmax << " of the largest\n";
+        EXPECT_LT(dx, 1e-12);  // grains of 1.2-1.6 mm
+        EXPECT_LT(dv, 1e-9 * vmax);
+        EXPECT_LT(df, 1e-9 * fmax);
+    }
+    auto const best = runWith("best");
+    ASSERT_TRUE(best.has_value());
+    EXPECT_EQ(best->set, runs.back().set);
+    EXPECT_TRUE(matricesBitEqual(best->particles.particles.position, runs.back().particles.particles.position, "position"));
+}
 
 TEST(WetFlowSolver, NoTimeFolderIsOneClearMessage) {
     TemporaryCase run("noTime");

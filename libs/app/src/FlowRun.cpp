@@ -3,6 +3,7 @@
 #include "dem/app/CaseSettings.hpp"
 #include "dem/app/ContactLawSelection.hpp"
 #include "dem/app/Decomposition.hpp"
+#include "dem/app/InstructionSet.hpp"
 #include "dem/app/Parallel.hpp"
 #include "dem/app/SceneIO.hpp"
 #include "dem/core/SampleMeans.hpp"
@@ -393,6 +394,7 @@ FlowStart prepareStart(caseio::CaseDirectory const& run, caseio::CaseDirectory c
         << (control.dampingVelocity == integrate::DampingVelocity::predicted ? "predicted (v_{n+1/2} + dt/2 F_n/m)"
                                                                              : "lagged (v_{n+1/2})")
         << "; Verlet skin " << rc.skin << " m\n";
+    log << "Instruction set: " << instructionSetDescription() << "\n";
     reportStability(p, granular, capillary, dt, log, 0.5, control.maxOverlap);
 #ifdef _OPENMP
     // `threads N` fixes the team: more threads than cores wait at every step's barriers for those
