@@ -41,6 +41,23 @@ elseif(DEM_NATIVE)
     message(STATUS "DEM_NATIVE: the compiler does not take -march=native; building for its default target")
   endif()
 endif()
+# A processor newer than the compiler: GCC's -march=native then tunes for the closest family it
+# knows, which may lack AVX-512 while the processor has it (GCC 12 on an AMD EPYC with AVX-512
+# tunes for znver3). Generic tuning ran the dry flow 1.108x faster there (wet 0.994x;
+# docs/performance.md, "Builds"). An -mtune in CMAKE_CXX_FLAGS is left as it is.
+if(DEM_NATIVE_ACTIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_FLAGS MATCHES "-mtune=")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target OUTPUT_VARIABLE dem_native_target
+                  ERROR_QUIET RESULT_VARIABLE dem_native_query)
+  string(REGEX MATCH "-mtune=[ \t]+([A-Za-z0-9_.-]+)" dem_tune_line "${dem_native_target}")
+  set(dem_native_tune "${CMAKE_MATCH_1}")
+  string(REGEX MATCH "-mavx512f[ \t]+\\[enabled\\]" dem_native_avx512 "${dem_native_target}")
+  set(dem_avx512_tunes knl knm skylake-avx512 cannonlake icelake-client icelake-server cascadelake cooperlake tigerlake
+      rocketlake sapphirerapids graniterapids graniterapids-d emeraldrapids znver4 znver5)
+  if(dem_native_query EQUAL 0 AND dem_native_avx512 AND dem_native_tune AND NOT dem_native_tune IN_LIST dem_avx512_tunes)
+    add_compile_options(-mtune=generic)
+    message(STATUS "DEM_NATIVE: AVX-512, but -march=native tunes for ${dem_native_tune}, a family without it: -mtune=generic")
+  endif()
+endif()
 # GCC 12's AVX-512 intrinsics start from _mm512_undefined_*(), which its -Wmaybe-uninitialized
 # reports once they are inlined (in Eigen's reductions and the pair loop's scan): false positives
 # inside the compiler's own header: 427 of the tuned build's 428 warnings.
