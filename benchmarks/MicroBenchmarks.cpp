@@ -9,11 +9,13 @@
 
 #include "dem/contact/Laws.hpp"
 #include "dem/pairloop/PairLoop.hpp"
+#include "dem/simd/GatherOps.hpp"
 #include "dem/solver/TimeLoop.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <random>
 
 namespace {
 
@@ -169,6 +171,42 @@ void wholeStep(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * steps * s.particles.mobileCount());
 }
 
+#ifdef DEM_PAIR_SCAN_ROWS
+/// The grains' positions of a Verlet list's worth of pairs (80,000 partners among 20,000 grains,
+/// a few apart as in a sorted list), one lane group at a time: by three gathers per group
+/// (`load` false) or by GatherOps::triples' plain loads and shuffles (`load` true), what the
+/// pair loop's scan and gathers take of each listed pair and contact (docs/performance.md,
+/// "Gathers and loads").
+template <bool load>
+void positionsOfPartners(benchmark::State& state) {
+    using O = simd::GatherOps;
+    constexpr int grains = 20000, pairs = 80000;
+    std::vector<double> x(3 * grains);
+    std::vector<std::int32_t> partner(pairs);
+    std::mt19937 random(1);
+    for (auto& v : x) v = std::uniform_real_distribution<double>(0.0, 1.0)(random);
+    for (int k = 0; k < pairs; ++k) partner[static_cast<std::size_t>(k)] = static_cast<std::int32_t>((k / 4 * 7 + random() % 40) % grains);
+    auto const all = O::first(O::width);
+    O::D const zero = O::broadcast(0.0);
+    for (auto _ : state) {
+        O::D sum = zero;
+        for (int k = 0; k < pairs; k += O::width) {
+            O::I const j = O::indices(partner.data() + k, all);
+            O::D r[3];
+            if constexpr (load) {
+                O::triples(zero, all, j, x.data(), r);
+            } else {
+                O::I const j3 = O::plus(j, O::plus(j, j));
+                for (int d = 0; d < 3; ++d) r[d] = O::gather(zero, all, j3, x.data() + d);
+            }
+            sum = O::minus(sum, O::minus(O::minus(zero, r[0]), O::minus(r[1], r[2])));
+        }
+        benchmark::DoNotOptimize(sum);
+    }
+    state.SetItemsProcessed(state.iterations() * pairs);
+}
+#endif
+
 }  // namespace
 
 BENCHMARK(pairKernel<dem::contact::DryContact>)->Name("pairKernel/dry")->Unit(benchmark::kMicrosecond);
@@ -182,5 +220,10 @@ BENCHMARK(wholeStep<dem::contact::DryContact>)->Name("step/dry")->Unit(benchmark
 BENCHMARK(wholeStep<dem::contact::WetContact>)->Name("step/wet")->Unit(benchmark::kMicrosecond);
 BENCHMARK(wholeStep<dem::contact::DryContact, 16>)->Name("steps16/dry")->Unit(benchmark::kMicrosecond);
 BENCHMARK(wholeStep<dem::contact::WetContact, 16>)->Name("steps16/wet")->Unit(benchmark::kMicrosecond);
+
+#ifdef DEM_PAIR_SCAN_ROWS
+BENCHMARK(positionsOfPartners<false>)->Name("partnerPositions/gathers")->Unit(benchmark::kMicrosecond);
+BENCHMARK(positionsOfPartners<true>)->Name("partnerPositions/loads")->Unit(benchmark::kMicrosecond);
+#endif
 
 BENCHMARK_MAIN();

@@ -16,6 +16,9 @@ namespace dem::simd {
 #ifdef DEM_PAIR_SCAN_AVX512
 struct GatherOps {
     static constexpr int width = 8;
+    /// Every lane: the zero-masked forms of the shuffles below with it are the plain instructions,
+    /// without the plain intrinsics' undefined source, which GCC 12 reports as uninitialized.
+    static constexpr __mmask8 all = 0xff;
     using D = __m512d;  ///< a double per lane
     using I = __m256i;  ///< a 32-bit index per lane
     using M = __mmask8;
@@ -28,10 +31,61 @@ struct GatherOps {
     static D gather(D fallback, M m, I at, double const* base) { return _mm512_mask_i32gather_pd(fallback, m, at, base, 8); }
     static D minus(D a, D b) { return _mm512_sub_pd(a, b); }
     static void store(double* p, D a) { _mm512_storeu_pd(p, a); }
-    /// 1.0 where the 64-bit word at[l] of `words` has any of `bits`, else 0.0.
-    static D flagged(M m, I at, long long const* words, long long bits) {
-        __m512i const w = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), m, at, words, 8);
-        return _mm512_maskz_mov_pd(_mm512_test_epi64_mask(w, _mm512_set1_epi64(bits)), _mm512_set1_pd(1.0));
+    /// a[at_l], `fallback` past m (the lanes' indices there must be valid: the masked index loads
+    /// give 0): 8 scalar loads and 7 shuffles instead of a gather.
+    static D singles(D fallback, M m, I at, double const* a) {
+        alignas(32) std::int32_t g[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(g), at);
+        auto const two = [a](std::int32_t l0, std::int32_t l1) { return _mm_loadh_pd(_mm_load_sd(a + l0), a + l1); };
+        __m256d const lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(g[0], g[1])), two(g[2], g[3]), 1);
+        __m256d const hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(g[4], g[5])), two(g[6], g[7]), 1);
+        return _mm512_mask_mov_pd(fallback, m, _mm512_maskz_insertf64x4(all, _mm512_castpd256_pd512(lo), hi, 1));
+    }
+    /// The 3-vectors a[3 at_l + d] (d = 0, 1, 2) of the lanes' grains, x, y and z across the lanes,
+    /// `fallback` past m (indices valid there, as for singles). Not gathers: 8 loads of a grain's 3
+    /// doubles each (the fourth masked off, not read) and 10 shuffles. The gathers took 2.7 times
+    /// as long on an AMD EPYC (docs/performance.md, "Gathers and loads").
+    static void triples(D fallback, M m, I at, double const* a, D out[3]) {
+        __m256i const xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
+        alignas(32) std::int32_t g[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(g), at);
+        auto const record = [a, xyz](std::int32_t grain) { return _mm256_maskload_pd(a + 3 * static_cast<std::ptrdiff_t>(grain), xyz); };
+        transpose(record, g, out, 3);
+        if (m != 0xff) {
+            for (int d = 0; d < 3; ++d) out[d] = _mm512_mask_mov_pd(fallback, m, out[d]);
+        }
+    }
+    /// a[4 at_l + d] for d = 0 .. 3 (a 32-byte record's words), `fallback` past m: 8 loads, 12 shuffles.
+    static void quads(D fallback, M m, I at, double const* a, D out[4]) {
+        alignas(32) std::int32_t g[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(g), at);
+        auto const record = [a](std::int32_t k) { return _mm256_loadu_pd(a + 4 * static_cast<std::ptrdiff_t>(k)); };
+        transpose(record, g, out, 4);
+        if (m != 0xff) {
+            for (int d = 0; d < 4; ++d) out[d] = _mm512_mask_mov_pd(fallback, m, out[d]);
+        }
+    }
+    /// 1.0 where the 64-bit word of `words` (lane by lane) has any of `bits`, else 0.0.
+    static D flagged(D words, long long bits) {
+        return _mm512_maskz_mov_pd(_mm512_test_epi64_mask(_mm512_castpd_si512(words), _mm512_set1_epi64(bits)), _mm512_set1_pd(1.0));
+    }
+
+private:
+    /// The records (4 doubles each) of the 8 lanes' entries g[l], record(g[l]), into their first
+    /// `columns` columns.
+    template <class Record>
+    static void transpose(Record const& record, std::int32_t const* g, D* out, int columns) {
+        // Records l and l + 4 side by side: q_l = (l's 4 | l + 4's 4).
+        auto const pair = [&](int l) { return _mm512_maskz_insertf64x4(all, _mm512_castpd256_pd512(record(g[l])), record(g[l + 4]), 1); };
+        D const q0 = pair(0), q1 = pair(1), q2 = pair(2), q3 = pair(3);
+        // Within each 128-bit lane: lo = (q_a[0], q_b[0]) and (q_a[2], q_b[2]); hi the odd words.
+        D const lo01 = _mm512_maskz_unpacklo_pd(all, q0, q1), hi01 = _mm512_maskz_unpackhi_pd(all, q0, q1);
+        D const lo23 = _mm512_maskz_unpacklo_pd(all, q2, q3), hi23 = _mm512_maskz_unpackhi_pd(all, q2, q3);
+        __m512i const even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+        out[0] = _mm512_permutex2var_pd(lo01, even, lo23);
+        out[1] = _mm512_permutex2var_pd(hi01, even, hi23);
+        out[2] = _mm512_permutex2var_pd(lo01, odd, lo23);
+        if (columns > 3) out[3] = _mm512_permutex2var_pd(hi01, odd, hi23);
     }
 };
 #else
@@ -42,10 +96,11 @@ struct GatherOps {
     struct M {
         __m128i words;   ///< all-ones 32-bit lanes where valid
         __m256d doubles; ///< the same as 64-bit lanes
+        bool all;        ///< every lane valid
     };
     static M first(int count) {
         __m128i const w = _mm_cmpgt_epi32(_mm_set1_epi32(count), _mm_setr_epi32(0, 1, 2, 3));
-        return {w, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(w))};
+        return {w, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(w)), count >= 4};
     }
     static I indices(std::int32_t const* p, M m) { return _mm_maskload_epi32(p, m.words); }
     static I plus(I a, I b) { return _mm_add_epi32(a, b); }
@@ -55,10 +110,52 @@ struct GatherOps {
     static D gather(D fallback, M m, I at, double const* base) { return _mm256_mask_i32gather_pd(fallback, base, at, m.doubles, 8); }
     static D minus(D a, D b) { return _mm256_sub_pd(a, b); }
     static void store(double* p, D a) { _mm256_storeu_pd(p, a); }
-    static D flagged(M m, I at, long long const* words, long long bits) {
-        __m256i const w = _mm256_mask_i32gather_epi64(_mm256_setzero_si256(), words, at, _mm256_castpd_si256(m.doubles), 8);
-        __m256i const none = _mm256_cmpeq_epi64(_mm256_and_si256(w, _mm256_set1_epi64x(bits)), _mm256_setzero_si256());
+    /// a[at_l], `fallback` past m (the lanes' indices there valid, as for triples): 4 scalar loads
+    /// and 3 shuffles instead of a gather.
+    static D singles(D fallback, M m, I at, double const* a) {
+        __m128d const lo = _mm_loadh_pd(_mm_load_sd(a + _mm_cvtsi128_si32(at)), a + _mm_extract_epi32(at, 1));
+        __m128d const hi = _mm_loadh_pd(_mm_load_sd(a + _mm_extract_epi32(at, 2)), a + _mm_extract_epi32(at, 3));
+        D const all = _mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1);
+        return m.all ? all : _mm256_blendv_pd(fallback, all, m.doubles);
+    }
+    /// The 3-vectors a[3 at_l + d] (d = 0, 1, 2) of the lanes' grains, x, y and z across the lanes,
+    /// `fallback` past m (the lanes' indices there must be valid: the masked index loads give 0).
+    /// Not gathers: 4 loads of a grain's 3 doubles each (the fourth masked off, not read) and 7
+    /// shuffles. The AVX2 gathers took 3.3 times as long on an AMD EPYC (docs/performance.md,
+    /// "Gathers and loads").
+    static void triples(D fallback, M m, I at, double const* a, D out[3]) {
+        __m256i const xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
+        auto const record = [a, xyz](int grain) { return _mm256_maskload_pd(a + 3 * static_cast<std::ptrdiff_t>(grain), xyz); };
+        transpose(record(_mm_cvtsi128_si32(at)), record(_mm_extract_epi32(at, 1)), record(_mm_extract_epi32(at, 2)),
+                  record(_mm_extract_epi32(at, 3)), out, 3);
+        if (!m.all) {
+            for (int d = 0; d < 3; ++d) out[d] = _mm256_blendv_pd(fallback, out[d], m.doubles);
+        }
+    }
+    /// a[4 at_l + d] for d = 0 .. 3 (a 32-byte record's words), `fallback` past m: 4 loads, 8 shuffles.
+    static void quads(D fallback, M m, I at, double const* a, D out[4]) {
+        auto const record = [a](int k) { return _mm256_loadu_pd(a + 4 * static_cast<std::ptrdiff_t>(k)); };
+        transpose(record(_mm_cvtsi128_si32(at)), record(_mm_extract_epi32(at, 1)), record(_mm_extract_epi32(at, 2)),
+                  record(_mm_extract_epi32(at, 3)), out, 4);
+        if (!m.all) {
+            for (int d = 0; d < 4; ++d) out[d] = _mm256_blendv_pd(fallback, out[d], m.doubles);
+        }
+    }
+    /// 1.0 where the 64-bit word of `words` (lane by lane) has any of `bits`, else 0.0.
+    static D flagged(D words, long long bits) {
+        __m256i const none = _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_castpd_si256(words), _mm256_set1_epi64x(bits)), _mm256_setzero_si256());
         return _mm256_andnot_pd(_mm256_castsi256_pd(none), _mm256_set1_pd(1.0));
+    }
+
+private:
+    /// Rows p0 .. p3 of 4 doubles into the first `columns` columns (4 x 4 transpose).
+    static void transpose(D p0, D p1, D p2, D p3, D* out, int columns) {
+        D const lo01 = _mm256_unpacklo_pd(p0, p1), hi01 = _mm256_unpackhi_pd(p0, p1);  // p0[0] p1[0] p0[2] p1[2] | [1] [3]
+        D const lo23 = _mm256_unpacklo_pd(p2, p3), hi23 = _mm256_unpackhi_pd(p2, p3);
+        out[0] = _mm256_permute2f128_pd(lo01, lo23, 0x20);
+        out[1] = _mm256_permute2f128_pd(hi01, hi23, 0x20);
+        out[2] = _mm256_permute2f128_pd(lo01, lo23, 0x31);
+        if (columns > 3) out[3] = _mm256_permute2f128_pd(hi01, hi23, 0x31);
     }
 };
 #endif

@@ -38,7 +38,7 @@ void gatherLanes(Batch& b, [[maybe_unused]] Index grains, double const* radius, 
     constexpr int width = O::width;
     constexpr bool contacts = Batch::holdsContacts;
     using Words = StateWords<State>;
-    static_assert(Words::perState == 4);  // the spring's words at 4 k (k4 below)
+    static_assert(Words::perState == 4);  // a state: a record of 4 words (O::quads)
     constexpr int columns = Law::constantColumns;
     // k columns: the entry of list entry k's first constant.
     auto const timesColumns = [](I k) {
@@ -49,7 +49,6 @@ void gatherLanes(Batch& b, [[maybe_unused]] Index grains, double const* radius, 
     [[maybe_unused]] auto const* const words = reinterpret_cast<double const*>(states);
     int const n = b.size;
     D const zero = O::broadcast(0.0), quarter = O::broadcast(0.25);
-    auto const three = [](I a) { return O::plus(a, O::plus(a, a)); };
     for (int m = 0; m < n; m += width) {
         if constexpr (contacts) {
             for (int q = m + 8; q < std::min(m + 8 + width, n); ++q) prefetch(b.partner[q]);
@@ -57,8 +56,6 @@ void gatherLanes(Batch& b, [[maybe_unused]] Index grains, double const* radius, 
         auto const valid = O::first(n - m);
         I const i = O::indices(b.row + m, valid), j = O::indices(b.partner + m, valid);
         I const k = O::indices(b.slot + m, valid);
-        I const i3 = three(i), j3 = three(j);
-        I const k2 = O::plus(k, k), k4 = O::plus(k2, k2);
         // The row grains' numbers: the 8 pairs' rows are a few grains in a row (sorted by row),
         // picked from plain loads where they lie within 8 grains (NearbyRows, AVX-512), else gathered.
 #ifdef DEM_PAIR_SCAN_AVX512
@@ -74,23 +71,24 @@ void gatherLanes(Batch& b, [[maybe_unused]] Index grains, double const* radius, 
 #endif
         auto const rowTriple = [&](double const* a, D out[3]) {
             if (nearby) rows.triple(a, zero, out);
-            else for (int d = 0; d < 3; ++d) out[d] = O::gather(zero, valid, i3, a + d);
+            else O::triples(zero, valid, i, a, out);
         };
-        D const ri = nearby ? rows.scalar(radius, quarter) : O::gather(quarter, valid, i, radius);
-        D const rj = O::gather(quarter, valid, j, radius);
+        D const ri = nearby ? rows.scalar(radius, quarter) : O::singles(quarter, valid, i, radius);
+        D const rj = O::singles(quarter, valid, j, radius);
         O::store(b.radiusI + m, ri);
         O::store(b.radiusJ + m, rj);
-        D dv[3], vi[3];
+        D dv[3], vi[3], vj[3];
         rowTriple(v, vi);
-        for (int d = 0; d < 3; ++d) dv[d] = O::minus(vi[d], O::gather(zero, valid, j3, v + d));
+        O::triples(zero, valid, j, v, vj);
+        for (int d = 0; d < 3; ++d) dv[d] = O::minus(vi[d], vj[d]);
+        [[maybe_unused]] D state[4];  // the spring's 3 words and the flags' word of each pair's state
         if constexpr (contacts) {
             D wi[3], wj[3];
             double* const spring[3] = {b.sx, b.sy, b.sz};
             rowTriple(w, wi);
-            for (int d = 0; d < 3; ++d) {
-                wj[d] = O::gather(zero, valid, j3, w + d);
-                O::store(spring[d] + m, O::gather(zero, valid, k4, words + d));
-            }
+            O::triples(zero, valid, j, w, wj);
+            O::quads(zero, valid, k, words, state);
+            for (int d = 0; d < 3; ++d) O::store(spring[d] + m, state[d]);
             using lanes::Real;
             auto const real = [](D a) { return reinterpret_cast<Real>(a); };
             geometry(m, real(ri), real(rj), real(dv[0]), real(dv[1]), real(dv[2]), real(wi[0]), real(wi[1]), real(wi[2]),
@@ -100,15 +98,15 @@ void gatherLanes(Batch& b, [[maybe_unused]] Index grains, double const* radius, 
             for (int d = 0; d < 3; ++d) O::store(dvOut[d] + m, dv[d]);
         }
         if constexpr (Law::actsApart && contacts) {
-            O::store(b.bridged + m, O::flagged(valid, O::plus(k4, O::constant(Words::flagWord)),
-                                               reinterpret_cast<long long const*>(states), Words::bridgeBits));
+            static_assert(Words::flagWord == 3);
+            O::store(b.bridged + m, O::flagged(state[3], Words::bridgeBits));
         }
         if constexpr (columns > 0) {
             // PairConstants: `columns` doubles per listed pair, nothing else.
             static_assert(sizeof(typename Law::PairConstants) == columns * sizeof(double));
             auto const* const c = reinterpret_cast<double const*>(constants);
             I const kc = timesColumns(k);
-            for (int column = 0; column < columns; ++column) O::store(b.constant[column] + m, O::gather(zero, valid, kc, c + column));
+            for (int column = 0; column < columns; ++column) O::store(b.constant[column] + m, O::singles(zero, valid, kc, c + column));
         }
     }
 }

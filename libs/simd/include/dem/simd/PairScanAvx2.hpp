@@ -38,8 +38,8 @@ inline constexpr CompressPermutes compressPermutes = [] {
 }();
 
 /// The pair loop's scan with AVX2 (and FMA), 4 listed pairs at a time across rows
-/// (VerletList::rows): scanLanes' tests on the same numbers, with gathers for both grains'
-/// positions and radii, the pairs' flags from 4 plain loads (gathered in a block's last group),
+/// (VerletList::rows): scanLanes' tests on the same numbers, both grains' positions and radii
+/// from plain loads (GatherOps::triples and singles, no gather), the pairs' flags from 4 plain loads (gathered in a block's last group),
 /// and each batch's pairs compressed into its end by table-driven permutes. A batch is evaluated
 /// once it has no room for 4 more pairs. afterBatch(row, contacts, apart) as in scanLanes.
 template <class Law, class State, class Batch, class Bridges, class Evaluate, class EvaluateApart, class AfterBatch>
@@ -57,11 +57,7 @@ void scanFour(Law const& law, ListedPairs<State> const& listed, double const* x,
     __m256d const periodX = _mm256_set1_pd(periods.lx), periodY = _mm256_set1_pd(periods.ly);
     __m128i const iota = _mm_setr_epi32(0, 1, 2, 3);
     __m256i const noFlags = _mm256_setzero_si256();
-    // Gathers of all 4 lanes, with a source of zeros (_mm256_i32gather_pd's undefined one set
-    // GCC 12's -Wmaybe-uninitialized off).
-    auto const gather = [all = GatherOps::first(4), zero = GatherOps::broadcast(0.0)](double const* a, __m128i at) {
-        return GatherOps::gather(zero, all, at, a);
-    };
+    __m256d const zero = GatherOps::broadcast(0.0);
     auto const put = [](auto& t, int at, int m, __m128i slot, __m128i i, __m128i j, __m256d dx, __m256d dy,
                         __m256d dz, __m256d d2) {
         __m256i const pd = _mm256_load_si256(reinterpret_cast<__m256i const*>(compressPermutes.doubles[m]));
@@ -89,14 +85,16 @@ void scanFour(Law const& law, ListedPairs<State> const& listed, double const* x,
         // Lanes past the end: grain 0 (valid addresses for the gathers), masked out below.
         __m128i const j = GatherOps::indices(partners + k0, validLanes);
         __m128i const i = GatherOps::indices(rowOf + k0, validLanes);
-        __m128i const i3 = _mm_add_epi32(i, _mm_add_epi32(i, i)), j3 = _mm_add_epi32(j, _mm_add_epi32(j, j));
-        __m256d const dx = nearest(_mm256_sub_pd(gather(x, i3), gather(x, j3)), halfX, minusHalfX, periodX);
-        __m256d const dy =
-            nearest(_mm256_sub_pd(gather(x + 1, i3), gather(x + 1, j3)), halfY, minusHalfY, periodY);
-        __m256d const dz = _mm256_sub_pd(gather(x + 2, i3), gather(x + 2, j3));
+        // Both grains' positions and radii from plain loads (GatherOps: faster than gathers).
+        __m256d ri[3], rj[3];
+        GatherOps::triples(zero, validLanes, i, x, ri);
+        GatherOps::triples(zero, validLanes, j, x, rj);
+        __m256d const dx = nearest(_mm256_sub_pd(ri[0], rj[0]), halfX, minusHalfX, periodX);
+        __m256d const dy = nearest(_mm256_sub_pd(ri[1], rj[1]), halfY, minusHalfY, periodY);
+        __m256d const dz = _mm256_sub_pd(ri[2], rj[2]);
         // |r_ij|^2 as the scalar scan's dx * dx + dy * dy + dz * dz.
         __m256d const d2 = _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy)));
-        __m256d const touching = _mm256_add_pd(gather(radius, i), gather(radius, j));
+        __m256d const touching = _mm256_add_pd(GatherOps::singles(zero, validLanes, i, radius), GatherOps::singles(zero, validLanes, j, radius));
         __m256i flags;
         if (valid == 0xf) {
             // The 4 states are 4 x 32 bytes in a row: 4 loads and 3 shuffles instead of a gather.

@@ -4,6 +4,7 @@
 /// that pick 8 lanes' row grains from plain loads (also used by PairGathers.hpp).
 
 #include "dem/core/Box.hpp"
+#include "dem/simd/GatherOps.hpp"
 #include "dem/simd/PairScan.hpp"
 
 #ifdef DEM_PAIR_SCAN_AVX512
@@ -47,7 +48,8 @@ struct NearbyRows {
 /// The pair loop's scan with AVX-512, 8 listed pairs at a time across rows (VerletList::rows):
 /// the same tests as the scalar scan on the same numbers (the law's interactionRange), each
 /// batch's interacting pairs compressed into its end by a mask. The partners' positions and radii
-/// are gathered; the row grains' are picked by permutes from plain loads, and the pairs' flags
+/// come from plain loads (GatherOps::triples and singles, no gather); the row grains' are picked by
+/// permutes from plain loads where they lie close together, and the pairs' flags
 /// from their states' four 32-byte records in a row. A batch is evaluated once it has no room for
 /// 8 more pairs, so the batches are cut at other places than by the scalar scan, which changes
 /// only the order in which a grain's sums take its contacts' and its bridges' forces. Pairs in
@@ -83,10 +85,9 @@ void scanLanes(Law const& law, ListedPairs<State> const& listed, double const* x
         __m256i const slot = _mm256_add_epi32(_mm256_set1_epi32(k0), iota);
         __m256i const j = _mm256_maskz_loadu_epi32(valid, partners + k0);
         __m256i const i = _mm256_maskz_loadu_epi32(valid, rowOf + k0);
-        __m256i const j3 = _mm256_add_epi32(j, _mm256_add_epi32(j, j));
         // The row grains' positions and radii. The 8 pairs' rows are a few grains in a row (3.95
         // pairs per row): within 8 of the first, they are picked from 3 and 1 plain loads by
-        // permutes; otherwise gathered.
+        // permutes; otherwise loaded one by one (GatherOps).
         __m512d xi, yi, zi, ri;
         std::int32_t const r0 = rowOf[k0];
         if (rowOf[k0 + 7 - __builtin_clz(valid) + 24] - r0 < 8 && r0 + 8 <= grains) [[likely]] {
@@ -98,23 +99,26 @@ void scanLanes(Law const& law, ListedPairs<State> const& listed, double const* x
             zi = xyz[2];
             ri = rows.scalar(radius, zero);
         } else {
-            __m256i const i3 = _mm256_add_epi32(i, _mm256_add_epi32(i, i));
-            xi = _mm512_mask_i32gather_pd(zero, valid, i3, x, 8);
-            yi = _mm512_mask_i32gather_pd(zero, valid, i3, x + 1, 8);
-            zi = _mm512_mask_i32gather_pd(zero, valid, i3, x + 2, 8);
-            ri = _mm512_mask_i32gather_pd(zero, valid, i, radius, 8);
+            __m512d xyz[3];
+            GatherOps::triples(zero, valid, i, x, xyz);
+            xi = xyz[0];
+            yi = xyz[1];
+            zi = xyz[2];
+            ri = GatherOps::singles(zero, valid, i, radius);
         }
         // r_ij = r_i - r_j, nearest image (Box::Displacement::apply: at most one period off).
         auto const nearest = [](__m512d d, __m512d half, __m512d minusHalf, __m512d period) {
             __mmask8 const over = _mm512_cmp_pd_mask(d, half, _CMP_GT_OQ), under = _mm512_cmp_pd_mask(d, minusHalf, _CMP_LT_OQ);
             return _mm512_mask_add_pd(_mm512_mask_sub_pd(d, over, d, period), under, d, period);
         };
-        __m512d const dx = nearest(_mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, valid, j3, x, 8)), halfX, minusHalfX, periodX);
-        __m512d const dy = nearest(_mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, valid, j3, x + 1, 8)), halfY, minusHalfY, periodY);
-        __m512d const dz = _mm512_sub_pd(zi, _mm512_mask_i32gather_pd(zero, valid, j3, x + 2, 8));
+        __m512d xyzJ[3];
+        GatherOps::triples(zero, valid, j, x, xyzJ);
+        __m512d const dx = nearest(_mm512_sub_pd(xi, xyzJ[0]), halfX, minusHalfX, periodX);
+        __m512d const dy = nearest(_mm512_sub_pd(yi, xyzJ[1]), halfY, minusHalfY, periodY);
+        __m512d const dz = _mm512_sub_pd(zi, xyzJ[2]);
         // |r_ij|^2 as the scalar scan's dx * dx + dy * dy + dz * dz.
         __m512d const d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)));
-        __m512d const touching = _mm512_add_pd(ri, _mm512_mask_i32gather_pd(zero, valid, j, radius, 8));
+        __m512d const touching = _mm512_add_pd(ri, GatherOps::singles(zero, valid, j, radius));
         __m512i flags;
         if (valid == 0xff) {
             // The 8 states are 32 words in a row: 4 loads and two permutes instead of a gather.
