@@ -261,10 +261,13 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             __builtin_prefetch(forceOnJ(j), 1);
             __builtin_prefetch(torqueOnJ(j), 1);
         };
+        bool fetchedRolling = false;  // the rolling torques, by the vector fetches
 #ifdef DEM_PAIR_SCAN_ROWS
         if (Law::constantColumns == 0 || constants != nullptr) {
             b.pad();  // the candidates of the lanes past the end, which the geometry reads
-            simd::gatherLanes<Law>(b, p.size(), radius, v, spin, pairStates, constants, prefetchPartner, geometry);
+            simd::gatherLanes<Law>(b, p.size(), radius, v, spin, pairStates, constants, prefetchPartner, geometry,
+                                   Law::hasRolling ? rollingTorques->data() : nullptr);
+            fetchedRolling = true;
         } else
 #endif
         {
@@ -292,7 +295,7 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
         }
         if constexpr (Law::hasRolling) {
             // The rolling torque of a pair that touched at the last evaluation; a new contact has none.
-            for (int m = 0; m < n; ++m) {
+            for (int m = 0; m < n && !fetchedRolling; ++m) {
                 auto const k = b.slot[m];
                 Eigen::Vector3d const held = pairStates[k].contact != 0 ? rollingTorques[k] : Eigen::Vector3d::Zero();
                 b.rolling.mx[m] = held.x();

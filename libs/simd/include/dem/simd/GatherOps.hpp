@@ -66,8 +66,10 @@ struct GatherOps {
         }
     }
     /// 1.0 where the 64-bit word of `words` (lane by lane) has any of `bits`, else 0.0.
-    static D flagged(D words, long long bits) {
-        return _mm512_maskz_mov_pd(_mm512_test_epi64_mask(_mm512_castpd_si512(words), _mm512_set1_epi64(bits)), _mm512_set1_pd(1.0));
+    static D flagged(D words, long long bits) { return where(words, bits, _mm512_set1_pd(1.0)); }
+    /// `value` where the 64-bit word of `words` (lane by lane) has any of `bits`, else +0.0.
+    static D where(D words, long long bits, D value) {
+        return _mm512_maskz_mov_pd(_mm512_test_epi64_mask(_mm512_castpd_si512(words), _mm512_set1_epi64(bits)), value);
     }
 
 private:
@@ -142,9 +144,11 @@ struct GatherOps {
         }
     }
     /// 1.0 where the 64-bit word of `words` (lane by lane) has any of `bits`, else 0.0.
-    static D flagged(D words, long long bits) {
+    static D flagged(D words, long long bits) { return where(words, bits, _mm256_set1_pd(1.0)); }
+    /// `value` where the 64-bit word of `words` (lane by lane) has any of `bits`, else +0.0.
+    static D where(D words, long long bits, D value) {
         __m256i const none = _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_castpd_si256(words), _mm256_set1_epi64x(bits)), _mm256_setzero_si256());
-        return _mm256_andnot_pd(_mm256_castsi256_pd(none), _mm256_set1_pd(1.0));
+        return _mm256_andnot_pd(_mm256_castsi256_pd(none), value);
     }
 
 private:

@@ -27,11 +27,13 @@ static_assert(GatherOps::width == lanes::width);
 /// `geometry` (m, R_i, R_j, v_i - v_j, w_i, w_j) gets each group's numbers as they are gathered
 /// (no round trip through the batch); a bridge batch calls neither. With AVX-512, the row grains'
 /// radii, v and w come from plain loads where the 8 rows lie within 8 grains (NearbyRows, as the
-/// scan takes their positions).
+/// scan takes their positions). A law with rolling resistance (Law::hasRolling) also gets each
+/// contact batch pair's rolling torque from `rolling` (3 doubles per list entry) where its state
+/// says it touched at the last evaluation, else zero.
 template <class Law, class State, class Batch, class Prefetch, class Geometry>
 void gatherLanes(Batch& b, [[maybe_unused]] Index grains, double const* radius, double const* v, double const* w,
                  State const* states, typename Law::PairConstants const* constants, Prefetch const& prefetch,
-                 Geometry const& geometry) {
+                 Geometry const& geometry, [[maybe_unused]] double const* rolling = nullptr) {
     using O = GatherOps;
     using D = O::D;
     using I = O::I;
@@ -89,6 +91,12 @@ void gatherLanes(Batch& b, [[maybe_unused]] Index grains, double const* radius, 
             O::triples(zero, valid, j, w, wj);
             O::quads(zero, valid, k, words, state);
             for (int d = 0; d < 3; ++d) O::store(spring[d] + m, state[d]);
+            if constexpr (Law::hasRolling) {
+                D torque[3];
+                O::triples(zero, valid, k, rolling, torque);
+                double* const held[3] = {b.rolling.mx, b.rolling.my, b.rolling.mz};
+                for (int d = 0; d < 3; ++d) O::store(held[d] + m, O::where(state[3], Words::contactBits, torque[d]));
+            }
             using lanes::Real;
             auto const real = [](D a) { return reinterpret_cast<Real>(a); };
             geometry(m, real(ri), real(rj), real(dv[0]), real(dv[1]), real(dv[2]), real(wi[0]), real(wi[1]), real(wi[2]),
