@@ -46,7 +46,9 @@ if(DEM_VARIANTS_BUILT)
       CMAKE_ARGS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS} -DDEM_NATIVE=OFF -DDEM_INSTRUCTION_SET_LEVEL=${level}
                  -DDEM_BUILD_TESTS=OFF -DDEM_BUILD_BENCHMARKS=OFF -DDEM_BUILD_FUZZERS=OFF
-      BUILD_COMMAND ${build_command}
+      # bin/<level>/ made again if it was removed since the variant was configured.
+      BUILD_COMMAND ${CMAKE_COMMAND} -E make_directory ${DEM_BIN_DIR}/${level}
+            COMMAND ${build_command}
       INSTALL_COMMAND ""
       BUILD_ALWAYS ON)
     foreach(app ${dem_variant_apps})
