@@ -43,8 +43,8 @@ struct GatherOps {
     }
     /// The 3-vectors a[3 at_l + d] (d = 0, 1, 2) of the lanes' grains, x, y and z across the lanes,
     /// `fallback` past m (indices valid there, as for singles). Not gathers: 8 loads of a grain's 3
-    /// doubles each (the fourth masked off, not read) and 10 shuffles. The gathers took 2.7 times
-    /// as long on an AMD EPYC (docs/performance.md, "Gathers and loads").
+    /// doubles each (the fourth masked off, not read) and 10 shuffles, which take less time than
+    /// the gathers (docs/performance.md, "Gathers and loads").
     static void triples(D fallback, M m, I at, double const* a, D out[3]) {
         __m256i const xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
         alignas(32) std::int32_t g[8];
@@ -123,8 +123,7 @@ struct GatherOps {
     /// The 3-vectors a[3 at_l + d] (d = 0, 1, 2) of the lanes' grains, x, y and z across the lanes,
     /// `fallback` past m (the lanes' indices there must be valid: the masked index loads give 0).
     /// Not gathers: 4 loads of a grain's 3 doubles each (the fourth masked off, not read) and 7
-    /// shuffles. The AVX2 gathers took 3.3 times as long on an AMD EPYC (docs/performance.md,
-    /// "Gathers and loads").
+    /// shuffles, which take less time (docs/performance.md, "Gathers and loads").
     static void triples(D fallback, M m, I at, double const* a, D out[3]) {
         __m256i const xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
         auto const record = [a, xyz](int grain) { return _mm256_maskload_pd(a + 3 * static_cast<std::ptrdiff_t>(grain), xyz); };
