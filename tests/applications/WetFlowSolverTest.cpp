@@ -553,9 +553,10 @@ TEST(WetFlowSolver, EveryInstructionSetOfAPortableBuildGivesTheSameFlowToRoundOf
         EXPECT_EQ(r.status, 0) << r.output;
         if (r.status != 0) return std::nullopt;
         auto const latest = dem::caseio::CaseDirectory(run.path()).latestTime();
-        return Run{r.output.substr(r.output.find("Instruction set: ") + 17, r.output.find(" (", r.output.find("Instruction set: ")) -
-                                                                            r.output.find("Instruction set: ") - 17),
-                   dem::vtkio::readParticles(latest->path / "particles.vtp"), dem::vtkio::readContacts(latest->path / "contacts.vtp")};
+        std::string const label = "Instruction set: ";
+        auto const at = r.output.find(label) + label.size();  // "Instruction set: <name> (<lanes>)"
+        return Run{r.output.substr(at, r.output.find(" (", at) - at), dem::vtkio::readParticles(latest->path / "particles.vtp"),
+                   dem::vtkio::readContacts(latest->path / "contacts.vtp")};
     };
     for (std::string const set : {"baseline", "x86-64-v3", "x86-64-v4"}) {
         if (auto r = runWith(set)) {

@@ -90,12 +90,15 @@ char const* levelContents(std::string const& level) {
     return "";
 }
 
-/// DEM_INSTRUCTION_SET's valid values in this build.
-std::string choices() {
-    std::string list = "best, baseline";
-    for (auto const& level : builtLevels()) list += ", " + level;
+/// The levels built, as a list for messages.
+std::string levelList() {
+    std::string list;
+    for (auto const& level : builtLevels()) list += (list.empty() ? "" : ", ") + level;
     return list;
 }
+
+/// DEM_INSTRUCTION_SET's valid values in this build.
+std::string choices() { return "best, baseline, " + levelList(); }
 
 [[noreturn]] void enter(fs::path const& variant, char* argv[]) {
     ::execv(variant.c_str(), argv);
@@ -149,7 +152,7 @@ void enterInstructionSet([[maybe_unused]] std::string const& application, [[mayb
         }
         missing += (missing.empty() ? "" : ", ") + variant.string();
     }
-    baselineReason() = missing.empty() ? "this processor runs none of " + choices().substr(std::string("best, baseline, ").size())
+    baselineReason() = missing.empty() ? "this processor runs none of " + levelList()
                                        : "not found: " + missing;
 #else
     if (asked != "best" && asked != ownName()) {

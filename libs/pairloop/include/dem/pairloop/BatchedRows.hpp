@@ -261,13 +261,11 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
             __builtin_prefetch(forceOnJ(j), 1);
             __builtin_prefetch(torqueOnJ(j), 1);
         };
-        bool fetchedRolling = false;  // the rolling torques, by the vector fetches
 #ifdef DEM_PAIR_SCAN_ROWS
         if (Law::constantColumns == 0 || constants != nullptr) {
             b.pad();  // the candidates of the lanes past the end, which the geometry reads
             simd::gatherLanes<Law>(b, p.size(), radius, v, spin, pairStates, constants, prefetchPartner, geometry,
                                    Law::hasRolling ? rollingTorques->data() : nullptr);
-            fetchedRolling = true;
         } else
 #endif
         {
@@ -286,21 +284,18 @@ PairLoopStatistics pairRowsBatched(Law const& law, Rows const& r, typename Law::
                 b.sy[m] = state.tangentialSpring.y();
                 b.sz[m] = state.tangentialSpring.z();
                 if constexpr (Law::actsApart) b.bridged[m] = state.bridge != 0 ? 1.0 : 0.0;
+                if constexpr (Law::hasRolling) {
+                    // The rolling torque of a pair that touched at the last evaluation; a new contact has none.
+                    Eigen::Vector3d const held = state.contact != 0 ? rollingTorques[b.slot[m]] : Eigen::Vector3d::Zero();
+                    b.rolling.mx[m] = held.x();
+                    b.rolling.my[m] = held.y();
+                    b.rolling.mz[m] = held.z();
+                }
             }
             b.pad();
             for (int m = 0; m < n; m += lanes::width) {
                 geometry(m, load(b.radiusI + m), load(b.radiusJ + m), load(b.dvx + m), load(b.dvy + m), load(b.dvz + m),
                          load(b.wix + m), load(b.wiy + m), load(b.wiz + m), load(b.wjx + m), load(b.wjy + m), load(b.wjz + m));
-            }
-        }
-        if constexpr (Law::hasRolling) {
-            // The rolling torque of a pair that touched at the last evaluation; a new contact has none.
-            for (int m = 0; m < n && !fetchedRolling; ++m) {
-                auto const k = b.slot[m];
-                Eigen::Vector3d const held = pairStates[k].contact != 0 ? rollingTorques[k] : Eigen::Vector3d::Zero();
-                b.rolling.mx[m] = held.x();
-                b.rolling.my[m] = held.y();
-                b.rolling.mz[m] = held.z();
             }
         }
         law.evaluate(b, dt);

@@ -26,7 +26,6 @@ struct GatherOps {
     static I indices(std::int32_t const* p, M m) { return _mm256_maskz_loadu_epi32(m, p); }
     static I plus(I a, I b) { return _mm256_add_epi32(a, b); }
     static I times(I a, std::int32_t c) { return _mm256_mullo_epi32(a, _mm256_set1_epi32(c)); }
-    static I constant(std::int32_t c) { return _mm256_set1_epi32(c); }
     static D broadcast(double v) { return _mm512_set1_pd(v); }
     static D gather(D fallback, M m, I at, double const* base) { return _mm512_mask_i32gather_pd(fallback, m, at, base, 8); }
     static D minus(D a, D b) { return _mm512_sub_pd(a, b); }
@@ -45,26 +44,9 @@ struct GatherOps {
     /// `fallback` past m (indices valid there, as for singles). Not gathers: 8 loads of a grain's 3
     /// doubles each (the fourth masked off, not read) and 10 shuffles, which take less time than
     /// the gathers (docs/performance.md, "Gathers and loads").
-    static void triples(D fallback, M m, I at, double const* a, D out[3]) {
-        __m256i const xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
-        alignas(32) std::int32_t g[8];
-        _mm256_store_si256(reinterpret_cast<__m256i*>(g), at);
-        auto const record = [a, xyz](std::int32_t grain) { return _mm256_maskload_pd(a + 3 * static_cast<std::ptrdiff_t>(grain), xyz); };
-        transpose(record, g, out, 3);
-        if (m != 0xff) {
-            for (int d = 0; d < 3; ++d) out[d] = _mm512_mask_mov_pd(fallback, m, out[d]);
-        }
-    }
+    static void triples(D fallback, M m, I at, double const* a, D out[3]) { records<3>(fallback, m, at, a, out); }
     /// a[4 at_l + d] for d = 0 .. 3 (a 32-byte record's words), `fallback` past m: 8 loads, 12 shuffles.
-    static void quads(D fallback, M m, I at, double const* a, D out[4]) {
-        alignas(32) std::int32_t g[8];
-        _mm256_store_si256(reinterpret_cast<__m256i*>(g), at);
-        auto const record = [a](std::int32_t k) { return _mm256_loadu_pd(a + 4 * static_cast<std::ptrdiff_t>(k)); };
-        transpose(record, g, out, 4);
-        if (m != 0xff) {
-            for (int d = 0; d < 4; ++d) out[d] = _mm512_mask_mov_pd(fallback, m, out[d]);
-        }
-    }
+    static void quads(D fallback, M m, I at, double const* a, D out[4]) { records<4>(fallback, m, at, a, out); }
     /// 1.0 where the 64-bit word of `words` (lane by lane) has any of `bits`, else 0.0.
     static D flagged(D words, long long bits) { return where(words, bits, _mm512_set1_pd(1.0)); }
     /// `value` where the 64-bit word of `words` (lane by lane) has any of `bits`, else +0.0.
@@ -73,10 +55,19 @@ struct GatherOps {
     }
 
 private:
-    /// The records (4 doubles each) of the 8 lanes' entries g[l], record(g[l]), into their first
-    /// `columns` columns.
-    template <class Record>
-    static void transpose(Record const& record, std::int32_t const* g, D* out, int columns) {
+    /// The records of `columns` doubles (3 or 4) at a + columns at_l into columns out[0 ..
+    /// columns - 1], `fallback` past m: a 32-byte load per lane (the fourth double masked off for
+    /// 3, not read) and an 8 x 4 transpose.
+    template <int columns>
+    static void records(D fallback, M m, I at, double const* a, D* out) {
+        static_assert(columns == 3 || columns == 4);
+        alignas(32) std::int32_t g[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(g), at);
+        auto const record = [a](std::int32_t l) {
+            double const* const p = a + columns * static_cast<std::ptrdiff_t>(l);
+            if constexpr (columns == 3) return _mm256_maskload_pd(p, _mm256_setr_epi64x(-1, -1, -1, 0));
+            else return _mm256_loadu_pd(p);
+        };
         // Records l and l + 4 side by side: q_l = (l's 4 | l + 4's 4).
         auto const pair = [&](int l) { return _mm512_maskz_insertf64x4(all, _mm512_castpd256_pd512(record(g[l])), record(g[l + 4]), 1); };
         D const q0 = pair(0), q1 = pair(1), q2 = pair(2), q3 = pair(3);
@@ -87,7 +78,10 @@ private:
         out[0] = _mm512_permutex2var_pd(lo01, even, lo23);
         out[1] = _mm512_permutex2var_pd(hi01, even, hi23);
         out[2] = _mm512_permutex2var_pd(lo01, odd, lo23);
-        if (columns > 3) out[3] = _mm512_permutex2var_pd(hi01, odd, hi23);
+        if constexpr (columns > 3) out[3] = _mm512_permutex2var_pd(hi01, odd, hi23);
+        if (m != all) {
+            for (int d = 0; d < columns; ++d) out[d] = _mm512_mask_mov_pd(fallback, m, out[d]);
+        }
     }
 };
 #else
@@ -107,7 +101,6 @@ struct GatherOps {
     static I indices(std::int32_t const* p, M m) { return _mm_maskload_epi32(p, m.words); }
     static I plus(I a, I b) { return _mm_add_epi32(a, b); }
     static I times(I a, std::int32_t c) { return _mm_mullo_epi32(a, _mm_set1_epi32(c)); }
-    static I constant(std::int32_t c) { return _mm_set1_epi32(c); }
     static D broadcast(double v) { return _mm256_set1_pd(v); }
     static D gather(D fallback, M m, I at, double const* base) { return _mm256_mask_i32gather_pd(fallback, base, at, m.doubles, 8); }
     static D minus(D a, D b) { return _mm256_sub_pd(a, b); }
@@ -124,24 +117,9 @@ struct GatherOps {
     /// `fallback` past m (the lanes' indices there must be valid: the masked index loads give 0).
     /// Not gathers: 4 loads of a grain's 3 doubles each (the fourth masked off, not read) and 7
     /// shuffles, which take less time (docs/performance.md, "Gathers and loads").
-    static void triples(D fallback, M m, I at, double const* a, D out[3]) {
-        __m256i const xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
-        auto const record = [a, xyz](int grain) { return _mm256_maskload_pd(a + 3 * static_cast<std::ptrdiff_t>(grain), xyz); };
-        transpose(record(_mm_cvtsi128_si32(at)), record(_mm_extract_epi32(at, 1)), record(_mm_extract_epi32(at, 2)),
-                  record(_mm_extract_epi32(at, 3)), out, 3);
-        if (!m.all) {
-            for (int d = 0; d < 3; ++d) out[d] = _mm256_blendv_pd(fallback, out[d], m.doubles);
-        }
-    }
+    static void triples(D fallback, M m, I at, double const* a, D out[3]) { records<3>(fallback, m, at, a, out); }
     /// a[4 at_l + d] for d = 0 .. 3 (a 32-byte record's words), `fallback` past m: 4 loads, 8 shuffles.
-    static void quads(D fallback, M m, I at, double const* a, D out[4]) {
-        auto const record = [a](int k) { return _mm256_loadu_pd(a + 4 * static_cast<std::ptrdiff_t>(k)); };
-        transpose(record(_mm_cvtsi128_si32(at)), record(_mm_extract_epi32(at, 1)), record(_mm_extract_epi32(at, 2)),
-                  record(_mm_extract_epi32(at, 3)), out, 4);
-        if (!m.all) {
-            for (int d = 0; d < 4; ++d) out[d] = _mm256_blendv_pd(fallback, out[d], m.doubles);
-        }
-    }
+    static void quads(D fallback, M m, I at, double const* a, D out[4]) { records<4>(fallback, m, at, a, out); }
     /// 1.0 where the 64-bit word of `words` (lane by lane) has any of `bits`, else 0.0.
     static D flagged(D words, long long bits) { return where(words, bits, _mm256_set1_pd(1.0)); }
     /// `value` where the 64-bit word of `words` (lane by lane) has any of `bits`, else +0.0.
@@ -151,14 +129,28 @@ struct GatherOps {
     }
 
 private:
-    /// Rows p0 .. p3 of 4 doubles into the first `columns` columns (4 x 4 transpose).
-    static void transpose(D p0, D p1, D p2, D p3, D* out, int columns) {
+    /// The records of `columns` doubles (3 or 4) at a + columns at_l into columns out[0 ..
+    /// columns - 1], `fallback` past m: a 32-byte load per lane (the fourth double masked off for
+    /// 3, not read) and a 4 x 4 transpose.
+    template <int columns>
+    static void records(D fallback, M m, I at, double const* a, D* out) {
+        static_assert(columns == 3 || columns == 4);
+        auto const record = [a](int l) {
+            double const* const p = a + columns * static_cast<std::ptrdiff_t>(l);
+            if constexpr (columns == 3) return _mm256_maskload_pd(p, _mm256_setr_epi64x(-1, -1, -1, 0));
+            else return _mm256_loadu_pd(p);
+        };
+        D const p0 = record(_mm_cvtsi128_si32(at)), p1 = record(_mm_extract_epi32(at, 1));
+        D const p2 = record(_mm_extract_epi32(at, 2)), p3 = record(_mm_extract_epi32(at, 3));
         D const lo01 = _mm256_unpacklo_pd(p0, p1), hi01 = _mm256_unpackhi_pd(p0, p1);  // p0[0] p1[0] p0[2] p1[2] | [1] [3]
         D const lo23 = _mm256_unpacklo_pd(p2, p3), hi23 = _mm256_unpackhi_pd(p2, p3);
         out[0] = _mm256_permute2f128_pd(lo01, lo23, 0x20);
         out[1] = _mm256_permute2f128_pd(hi01, hi23, 0x20);
         out[2] = _mm256_permute2f128_pd(lo01, lo23, 0x31);
-        if (columns > 3) out[3] = _mm256_permute2f128_pd(hi01, hi23, 0x31);
+        if constexpr (columns > 3) out[3] = _mm256_permute2f128_pd(hi01, hi23, 0x31);
+        if (!m.all) {
+            for (int d = 0; d < columns; ++d) out[d] = _mm256_blendv_pd(fallback, out[d], m.doubles);
+        }
     }
 };
 #endif

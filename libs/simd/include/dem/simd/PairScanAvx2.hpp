@@ -39,9 +39,9 @@ inline constexpr CompressPermutes compressPermutes = [] {
 
 /// The pair loop's scan with AVX2 (and FMA), 4 listed pairs at a time across rows
 /// (VerletList::rows): scanLanes' tests on the same numbers, both grains' positions and radii
-/// from plain loads (GatherOps::triples and singles, no gather), the pairs' flags from 4 plain loads (gathered in a block's last group),
-/// and each batch's pairs compressed into its end by table-driven permutes. A batch is evaluated
-/// once it has no room for 4 more pairs. afterBatch(row, contacts, apart) as in scanLanes.
+/// from plain loads (GatherOps::triples and singles, no gather), the pairs' flags from 4 plain
+/// loads (gathered in a block's last group), and each batch's pairs compressed into its end by
+/// table-driven permutes. A batch is evaluated once it has no room for 4 more pairs. afterBatch(row, contacts, apart) as in scanLanes.
 template <class Law, class State, class Batch, class Bridges, class Evaluate, class EvaluateApart, class AfterBatch>
 void scanFour(Law const& law, ListedPairs<State> const& listed, double const* x, double const* radius,
               Box::Displacement const& periods, Batch& b, Bridges& bridges, int& contacts, int& apart, Evaluate&& evaluate,
@@ -82,7 +82,7 @@ void scanFour(Law const& law, ListedPairs<State> const& listed, double const* x,
         int const valid = left >= 4 ? 0xf : (1 << left) - 1;
         auto const validLanes = GatherOps::first(left);
         __m128i const slot = _mm_add_epi32(_mm_set1_epi32(k0), iota);
-        // Lanes past the end: grain 0 (valid addresses for the gathers), masked out below.
+        // Lanes past the end: grain 0 (valid addresses for the loads), masked out below.
         __m128i const j = GatherOps::indices(partners + k0, validLanes);
         __m128i const i = GatherOps::indices(rowOf + k0, validLanes);
         // Both grains' positions and radii from plain loads (GatherOps: faster than gathers).
@@ -94,7 +94,8 @@ void scanFour(Law const& law, ListedPairs<State> const& listed, double const* x,
         __m256d const dz = _mm256_sub_pd(ri[2], rj[2]);
         // |r_ij|^2 as the scalar scan's dx * dx + dy * dy + dz * dz.
         __m256d const d2 = _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy)));
-        __m256d const touching = _mm256_add_pd(GatherOps::singles(zero, validLanes, i, radius), GatherOps::singles(zero, validLanes, j, radius));
+        __m256d const touching =
+            _mm256_add_pd(GatherOps::singles(zero, validLanes, i, radius), GatherOps::singles(zero, validLanes, j, radius));
         __m256i flags;
         if (valid == 0xf) {
             // The 4 states are 4 x 32 bytes in a row: 4 loads and 3 shuffles instead of a gather.
